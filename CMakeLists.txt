@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(hsfanim VERSION 0.1.0 LANGUAGES CXX)
+
+set(HSFANIM_MASTER_PROJECT OFF)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(HSFANIM_MASTER_PROJECT ON)
+endif()
+
+option(HSFANIM_BUILD_TESTS "Build the tests" ${HSFANIM_MASTER_PROJECT})
+option(HSFANIM_INSTALL "Generate the install target" ${HSFANIM_MASTER_PROJECT})
+option(HSFANIM_WERROR "Treat warnings as errors" OFF)
+set(HSFANIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+if(HSFANIM_SANITIZE)
+  add_compile_options(-fsanitize=${HSFANIM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${HSFANIM_SANITIZE})
+endif()
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings are per target; strictness comes from HSFANIM_WERROR.
+function(hsfanim_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wconversion -Wsign-conversion
+                                           -Wnon-virtual-dtor -Wold-style-cast)
+  if(HSFANIM_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+add_subdirectory(schema)
+add_subdirectory(validator)
+add_subdirectory(compiler)
+add_subdirectory(man)
+
+if(HSFANIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,16 @@
+// Turning the command line's paths into the list of files to process.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace hsfanim::tool {
+
+/// Expands `paths`: a directory becomes every file below it whose name ends
+/// in `extension` (recursively, sorted, so runs are deterministic); files and
+/// "-" (standard input) are kept as given, in order. Paths that do not exist
+/// are kept too, so that reading them reports the error in its place.
+[[nodiscard]] std::vector<std::string> expand_inputs(const std::vector<std::string>& paths,
+                                                     const std::string& extension);
+
+}  // namespace hsfanim::tool

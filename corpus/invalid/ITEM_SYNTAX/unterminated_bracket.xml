@@ -1,0 +1,7 @@
+<!-- A bracket is never closed. -->
+<Animdef Name="timing" TicksPerSecond="10">
+  <Animation Name="slide" Target="SPATH:MODEL/slider">
+    <Timeline>0 10</Timeline>
+    <PosInterpolator>[0 0 0] [1 0 0</PosInterpolator>
+  </Animation>
+</Animdef>

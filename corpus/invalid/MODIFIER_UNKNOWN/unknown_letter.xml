@@ -1,0 +1,7 @@
+<!-- q is not a modifier. -->
+<Animdef Name="timing" TicksPerSecond="10">
+  <Animation Name="slide" Target="SPATH:MODEL/slider">
+    <Timeline>0 10</Timeline>
+    <PosInterpolator>[q 0 0 0] [1 0 0]</PosInterpolator>
+  </Animation>
+</Animdef>

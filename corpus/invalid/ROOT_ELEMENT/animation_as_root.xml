@@ -1,0 +1,5 @@
+<!-- Animations are enclosed in an Animdef. -->
+<Animation Name="a" Target="SPATH:MODEL/a">
+  <Timeline>0 10</Timeline>
+  <PosInterpolator>[0 0 0] [1 0 0]</PosInterpolator>
+</Animation>

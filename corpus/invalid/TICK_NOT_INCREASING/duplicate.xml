@@ -1,0 +1,7 @@
+<!-- A repeated tick is not increasing either. -->
+<Animdef Name="timing" TicksPerSecond="10">
+  <Animation Name="slide" Target="SPATH:MODEL/slider">
+    <Timeline>0 10 10</Timeline>
+    <PosInterpolator>[0 0 0] [1 0 0] [2 0 0]</PosInterpolator>
+  </Animation>
+</Animdef>

@@ -1,0 +1,7 @@
+<!-- Ticks are whole numbers. -->
+<Animdef Name="timing" TicksPerSecond="10">
+  <Animation Name="slide" Target="SPATH:MODEL/slider">
+    <Timeline>0 2.5 10</Timeline>
+    <PosInterpolator>[0 0 0] [1 0 0] [2 0 0]</PosInterpolator>
+  </Animation>
+</Animdef>

@@ -1,0 +1,3 @@
+<!-- A raw '&' in an attribute value is not XML; write &amp;. -->
+<Animdef Name="fish & chips">
+</Animdef>

@@ -1,0 +1,1 @@
+# Man pages are installed from here (see issue 8).

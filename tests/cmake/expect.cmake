@@ -1,0 +1,20 @@
+# cmake -DPROG=path -DARGS="a|b|c" -DEXIT=N [-DMATCH=re] [-DNOMATCH=re] [-DSTDIN=file] -P expect.cmake
+# Runs PROG with ARGS ('|'-separated), checks its exit status and that its
+# output (stdout and stderr) matches MATCH and does not match NOMATCH.
+string(REPLACE "|" ";" args "${ARGS}")
+set(CMD ${PROG} ${args})
+if(DEFINED STDIN)
+  execute_process(COMMAND ${CMD} INPUT_FILE ${STDIN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+else()
+  execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+endif()
+set(all "${out}${err}")
+if(NOT rc STREQUAL "${EXIT}")
+  message(FATAL_ERROR "exit status ${rc}, expected ${EXIT}\n${all}")
+endif()
+if(DEFINED MATCH AND NOT all MATCHES "${MATCH}")
+  message(FATAL_ERROR "output does not match '${MATCH}':\n${all}")
+endif()
+if(DEFINED NOMATCH AND all MATCHES "${NOMATCH}")
+  message(FATAL_ERROR "output matches '${NOMATCH}':\n${all}")
+endif()

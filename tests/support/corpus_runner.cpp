@@ -1,0 +1,189 @@
+// The golden corpus runner.
+//
+//   corpus_runner HSFANIM CORPUS_DIR [--update] [--only GROUP]... [--xmllint XMLLINT XSD]
+//
+// For every case CORPUS_DIR/{valid,invalid}/<group>/<case>.xml it runs
+// `hsfanim lint --no-source --color=never [ARGS] <case>.xml` in the case's
+// directory (ARGS: the lines of <case>.args, if present) and compares the
+// output, followed by a line "exit: N", with <case>.diag. --update rewrites
+// the goldens instead; --only limits the run to the named groups (folders
+// such as TICK_NEGATIVE or position). It also checks that:
+//   - valid cases exit 0, invalid cases exit non-zero and report the code
+//     their folder is named after (corpus/invalid/<CODE>/);
+//   - every case has its golden and every golden its case;
+//   - every catalogue code has a folder in corpus/invalid/, unless
+//     corpus/invalid/EXEMPT lists it with a reason;
+//   - with --xmllint: `xmllint --noout --schema XSD` agrees with lint on
+//     every well-formed case: valid for xmllint exactly when lint reports
+//     no SCHEMA_INVALID.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_file(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string quote(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) {
+        if (c == '\'') out += "'\\''";
+        else out += c;
+    }
+    return out + "'";
+}
+
+// Runs a shell command, returning its output (stdout and stderr) and status.
+std::pair<std::string, int> run(const std::string& command) {
+    std::string out;
+    FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+    if (p == nullptr) return {"popen failed", -1};
+    std::array<char, 4096> buf{};
+    std::size_t n = 0;
+    while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+    const int status = ::pclose(p);
+    return {out, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)};
+}
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) {
+        if (!l.empty()) out.push_back(l);
+    }
+    return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 3) {
+        std::cerr << "usage: corpus_runner HSFANIM CORPUS_DIR [--update]\n";
+        return 2;
+    }
+    const std::string hsfanim = fs::absolute(argv[1]).string();
+    const fs::path corpus = argv[2];
+    bool update = false;
+    std::string xmllint, xsd;
+    for (int i = 3; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--update") update = true;
+        if (a == "--xmllint" && i + 2 < argc) {
+            xmllint = argv[i + 1];
+            xsd = fs::absolute(argv[i + 2]).string();
+            i += 2;
+        }
+    }
+    std::set<std::string> only;
+    for (int i = 3; i + 1 < argc; ++i) {
+        if (std::string(argv[i]) == "--only") only.insert(argv[i + 1]);
+    }
+    int agreements = 0;
+
+    int failures = 0, cases = 0, updated = 0;
+    const auto fail = [&](const fs::path& p, const std::string& why) {
+        ++failures;
+        std::cerr << "FAIL " << fs::relative(p, corpus).string() << ": " << why << '\n';
+    };
+
+    std::set<std::string> invalid_groups;
+    for (const char* kind : {"valid", "invalid"}) {
+        const bool valid = std::string(kind) == "valid";
+        std::vector<fs::path> files;
+        for (const auto& e : fs::recursive_directory_iterator(corpus / kind)) {
+            if (e.is_regular_file()) files.push_back(e.path());
+        }
+        std::sort(files.begin(), files.end());
+        for (const fs::path& f : files) {
+            const std::string ext = f.extension().string();
+            if (ext == ".diag" && !fs::exists(fs::path(f).replace_extension(".xml"))) {
+                fail(f, "golden without its case");
+                continue;
+            }
+            if (ext != ".xml") continue;
+            ++cases;
+            const std::string group = f.parent_path().filename().string();
+            if (!valid) invalid_groups.insert(group);
+            if (!only.empty() && only.count(group) == 0) continue;
+
+            std::string args;
+            const fs::path args_file = fs::path(f).replace_extension(".args");
+            if (fs::exists(args_file)) {
+                for (const std::string& a : lines(read_file(args_file))) args += " " + quote(a);
+            }
+            const std::string cmd = "cd " + quote(f.parent_path().string()) + " && " + quote(hsfanim) +
+                                    " lint --no-source --color=never" + args + " " + quote(f.filename().string());
+            auto [out, status] = run(cmd);
+            out += "exit: " + std::to_string(status) + "\n";
+
+            if (valid && status != 0) fail(f, "a valid case must lint with exit 0:\n" + out);
+            if (!valid && status == 0) fail(f, "an invalid case must fail");
+            if (!valid && group != "regress" && out.find("[" + group + "]") == std::string::npos) {
+                fail(f, "does not report " + group + ":\n" + out);
+            }
+            // Cases refused before or while parsing have no XSD verdict to compare.
+            const bool parsed = out.find("[XML_") == std::string::npos && out.find("[IO_") == std::string::npos &&
+                                out.find("[LIMIT_") == std::string::npos;
+            if (!xmllint.empty() && parsed) {
+                auto [xo, xstatus] = run(quote(xmllint) + " --noout --schema " + quote(xsd) + " " + quote(f.string()));
+                const bool ours = out.find("[SCHEMA_INVALID]") == std::string::npos;
+                if ((xstatus == 0) != ours) {
+                    fail(f, std::string("xmllint says ") + (xstatus == 0 ? "valid" : "invalid") + ", lint " +
+                                (ours ? "valid" : "invalid") + ":\n" + xo + out);
+                }
+                ++agreements;
+            }
+            const fs::path golden = fs::path(f).replace_extension(".diag");
+            if (update) {
+                if (!fs::exists(golden) || read_file(golden) != out) {
+                    std::ofstream(golden, std::ios::binary) << out;
+                    ++updated;
+                }
+                continue;
+            }
+            if (!fs::exists(golden)) {
+                fail(f, "no golden (run the update-goldens target)");
+                continue;
+            }
+            const std::string expected = read_file(golden);
+            if (expected != out) fail(f, "output differs from the golden.\n--- expected\n" + expected + "--- got\n" + out);
+        }
+    }
+
+    // Every code has a case, unless exempt (codes no file can trigger).
+    std::set<std::string> exempt;
+    for (const std::string& l : lines(read_file(corpus / "invalid" / "EXEMPT"))) {
+        if (l[0] != '#') exempt.insert(l.substr(0, l.find(' ')));
+    }
+    auto [list, status] = run(quote(hsfanim) + " explain --list");
+    for (const std::string& l : lines(only.empty() ? list : std::string())) {
+        const std::string code = l.substr(0, l.find(' '));
+        if (invalid_groups.count(code) == 0 && exempt.count(code) == 0) {
+            ++failures;
+            std::cerr << "FAIL catalogue: code " << code << " has no case in corpus/invalid/" << code << "/\n";
+        }
+    }
+    if (status != 0) fail(corpus, "hsfanim explain --list failed");
+
+    std::cout << cases << " cases, " << failures << " failures";
+    if (!xmllint.empty()) std::cout << ", " << agreements << " XSD verdicts compared with xmllint";
+    if (update) std::cout << ", " << updated << " goldens written";
+    std::cout << '\n';
+    return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,259 @@
+// The document model: an animation file as the user wrote it.
+//
+// This is the editable ("raw") form of the format (DECISIONS.md §2): every
+// element and attribute of the vocabulary, typed, with the byte offset of
+// every element, attribute and keyframe item in the source. The reader
+// (load.h) builds it; the checker (check.h) judges it; the compiler lowers
+// it. Nothing here is resolved or inherited yet: an Animation's Target is
+// what its element says, not what it inherits.
+//
+// Validity rules are not enforced by these types; they are the checker's,
+// listed with their codes in hsfanim/check/check.h.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hsfanim/diag/source.h"
+
+namespace hsfanim::model {
+
+using diag::Offset;
+
+/// An attribute as written: present or not, its decoded text, where its name
+/// and its value start, and its value when the text parses as T.
+/// `value` is empty when the attribute is absent or its text is not a T (the
+/// schema reports the latter).
+template <class T>
+struct Attr {
+    bool present = false;
+    std::string text;
+    Offset name_at = 0;
+    Offset value_at = 0;
+    std::optional<T> value;
+
+    [[nodiscard]] T value_or(T fallback) const { return value ? *value : fallback; }
+};
+
+using Vec3 = std::array<double, 3>;
+using Quat = std::array<double, 4>;  // x y z w, w last
+
+/// What every element node has: where its start tag begins (the '<'), and its
+/// structural path (/Animdef/Animation[2]/Timeline).
+struct Node {
+    Offset at = 0;
+    std::string path;
+};
+
+// ---- modifiers ---------------------------------------------------------------
+
+/// One modifier token as written, for diagnostics that point at it.
+enum class ModKind : std::uint8_t {
+    linear,        // l
+    tcb,           // t or [t T C B]
+    hermite,       // b
+    discrete,      // d
+    follow,        // f
+    follow_linear, // fl
+    ease,          // ea or [ea]
+    hold,          // *
+    spins,         // [es N]
+    relative,      // r (HOOPS, quaternions; accepted, no effect)
+    axis,          // v x y z or [v x y z] (AxisRotInterpolator Modifiers)
+    constant,      // c (HOOPS tolerates it on scale and colour keys; no effect)
+};
+
+/// The interpolation a set of modifiers asks for (at most one per item).
+enum class Curve : std::uint8_t { unset, linear, tcb, hermite, discrete, follow, follow_linear };
+
+/// Modifiers of one item, of an interpolator's Modifiers attribute, or of a
+/// timeline entry / the Timeline's Modifiers attribute.
+struct Modifiers {
+    struct Token {
+        ModKind kind;
+        Offset at;
+    };
+    static constexpr std::size_t max_tokens = 6;
+
+    Curve curve = Curve::unset;
+    bool ease = false;
+    bool hold = false;
+    bool relative = false;
+    std::optional<std::int32_t> spins;  // [es N]
+    double tension = 0, continuity = 0, bias = 0;  // [t T C B]
+    std::optional<Vec3> axis;           // [v x y z]
+
+    std::array<Token, max_tokens> tokens{};
+    std::uint8_t token_count = 0;
+
+    [[nodiscard]] bool empty() const { return token_count == 0; }
+};
+
+// ---- timeline and keys -----------------------------------------------------------
+
+struct TimelineEntry {
+    Offset at = 0;          // first byte of the entry (its '[' or first digit)
+    std::int64_t tick = 0;  // as written; range and sign are checked later
+    Modifiers modifiers;
+};
+
+struct Timeline : Node {
+    Attr<std::string> modifiers_attr;  // the Modifiers attribute's text
+    Modifiers modifiers;               // ... parsed
+    std::vector<TimelineEntry> entries;
+    Offset content_at = 0;             // first byte after the start tag
+    bool malformed = false;            // the item parser reported an error in the content
+};
+
+/// One keyframe item. Its numbers are `Interpolator::numbers[first, first+count)`;
+/// a string payload ("SPATH:MODEL/a", quotes removed) is `text`.
+struct Key {
+    Offset at = 0;   // the item's first byte
+    Offset end = 0;  // one past its last byte
+    std::uint32_t first = 0;
+    std::uint16_t count = 0;
+    bool has_text = false;
+    bool refused = false;  // the item parser reported an error inside it; its values are partial
+    Offset text_at = 0;
+    std::string text;
+    Modifiers modifiers;
+};
+
+enum class InterpKind : std::uint8_t {
+    pos, quat_rot, axis_rot, scale, color, seg_switch, att_switch, vertex_morph,
+    color_morph, trail, matrix, seg_move, instance_create,
+};
+
+/// Element name of an interpolator kind ("PosInterpolator").
+[[nodiscard]] const char* element_name(InterpKind kind);
+
+struct Interpolator : Node {
+    InterpKind kind = InterpKind::pos;
+    Attr<std::string> name;
+    Attr<std::string> modifiers_attr;
+    Modifiers modifiers;  // defaults for all keys (and, for AxisRot, the axis)
+
+    // PosInterpolator
+    Attr<std::int64_t> follow_path;  // 0/1
+    Attr<Vec3> direction;
+    // ColorInterpolator: Type = component, GeomType = geometry list
+    // TrailInterpolator: Type = forward | backward | full
+    Attr<std::string> type;
+    Attr<std::string> geom_type;
+    // TrailInterpolator
+    Attr<std::string> color;
+    Attr<std::int64_t> weight;
+    Attr<std::string> style;
+    // ColorMorphInterpolator
+    Attr<std::int64_t> use_findex;
+
+    std::vector<Key> keys;
+    std::vector<double> numbers;
+    Offset content_at = 0;
+    bool malformed = false;  // the item parser reported an error in the content
+};
+
+// ---- animations ---------------------------------------------------------------------
+
+struct Animation : Node {
+    Attr<std::string> name;
+    Attr<std::string> target;
+    Attr<std::int64_t> loop;
+    Attr<std::int64_t> rloop;
+    Attr<std::int64_t> delay;
+    Attr<std::int64_t> active;
+    Attr<std::string> instance_of;
+    Attr<std::int64_t> current_tick;
+    Attr<std::int64_t> accel_time;
+    Attr<std::int64_t> decel_time;
+
+    std::vector<Timeline> timelines;  // exactly one is valid
+    std::vector<Interpolator> interpolators;
+    std::vector<Animation> children;
+};
+
+struct SubTarget : Node {
+    Attr<std::string> name;
+    Attr<std::string> type;  // GEOMETRY | FACES | VERTICES | EDGES
+    Attr<std::vector<std::int64_t>> indices;
+};
+
+struct TargetObject : Node {
+    Attr<std::string> name;
+    Attr<std::string> path_attr;  // the Path attribute (Node::path is the structural path)
+    Attr<Vec3> pivot;
+    Attr<std::int64_t> collision;
+    Attr<Quat> rotation;
+    Attr<Vec3> scale;
+    std::vector<SubTarget> sub_targets;
+    std::vector<Animation> animations;  // enclosed: they target this alias
+};
+
+// ---- sensors -----------------------------------------------------------------------
+
+struct Condition : Node {
+    Attr<std::string> target;
+    Attr<std::string> event;
+    Attr<std::string> value;
+    Attr<std::int64_t> invert;
+    Attr<std::int64_t> idle_only;
+};
+
+struct Action : Node {
+    Attr<std::string> target;
+    Attr<std::string> type;
+    Attr<std::string> value;
+    Attr<std::int64_t> delay;
+};
+
+struct Sensor : Node {
+    Attr<std::string> name;
+    Attr<std::int64_t> active;
+    Attr<std::int64_t> delay;
+    std::vector<Condition> conditions;
+    std::vector<Action> actions;
+};
+
+// ---- the document ---------------------------------------------------------------------
+
+struct Animdef : Node {
+    bool is_behavior_manager = false;  // written as the synonym BehaviorManager
+    Attr<std::string> name;
+    Attr<std::string> version;
+    Attr<std::string> vendor;
+    Attr<std::int64_t> ticks_per_second;  // default 10
+    Attr<std::int64_t> delay;             // applied once, before everything
+    Attr<std::string> file;               // the stage; carried, never opened
+
+    std::vector<TargetObject> target_objects;
+    std::vector<Animation> animations;
+    std::vector<Sensor> sensors;
+};
+
+/// Something the reader met that is not where the vocabulary puts it.
+struct Stray {
+    enum class What : std::uint8_t {
+        unknown_element,    // not in the vocabulary
+        unknown_attribute,  // not an attribute of its element
+        foreign_element,    // SView dialect (hoops reference §11)
+        misplaced_element,  // known, but not allowed inside its parent
+    };
+    What what;
+    Offset at = 0;
+    std::string name;    // element or attribute name
+    std::string parent;  // the enclosing element's name
+    std::string path;
+};
+
+struct Document {
+    diag::SourcePtr source;
+    std::string root_name;  // as written, for ROOT_ELEMENT
+    Offset root_at = 0;
+    Animdef animdef;        // empty when the root is not Animdef/BehaviorManager
+    std::vector<Stray> strays;
+};
+
+}  // namespace hsfanim::model

@@ -1,0 +1,50 @@
+// Reading an animation document: bytes plus a display name in, a Document out.
+//
+// One streaming pass (libxml2 SAX2, from memory) checks well-formedness,
+// validates against the embedded XSD and builds the model. libxml2 is
+// configured for untrusted input: no network, no entity expansion, no DTD
+// or external entity loading (any DOCTYPE stops the parse with XML_DOCTYPE),
+// a cap on nesting depth and on input size.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "hsfanim/diag/sink.h"
+#include "hsfanim/model/document.h"
+
+namespace hsfanim::model {
+
+struct LoadOptions {
+    std::size_t max_file_size = std::size_t{256} << 20;  // LIMIT_FILE_SIZE above this
+    unsigned max_depth = 64;                              // LIMIT_DEPTH above this
+    bool validate_schema = true;                          // run the XSD pass
+    // An XSD text to use instead of the embedded one (experiments, tests of
+    // the schema-failure path). Empty: the embedded schema.
+    std::string schema_override;
+};
+
+/// Prepares libxml2 and compiles the schema. Call once from the main thread
+/// before loading from several threads (libxml2 2.9.14 initialises its schema
+/// type tables lazily and racily). Returns false, reporting INTERNAL_ERROR,
+/// when the schema does not compile; no document is then ever "valid".
+[[nodiscard]] bool initialize(const LoadOptions& options, diag::DiagnosticSink& sink);
+
+/// Reads `bytes` under the name `display_name`. Returns the document when the
+/// input is well-formed XML (schema errors are reported, and the model is
+/// still built so that the semantic checks can run); nullopt when it is not,
+/// or when a limit or a DOCTYPE stopped the parse. Thread-safe after
+/// initialize(): each call has its own parser state.
+[[nodiscard]] std::optional<Document> load(std::string_view bytes, std::string display_name,
+                                           const LoadOptions& options,
+                                           diag::DiagnosticSink& sink);
+
+/// Reads a file (or "-" for standard input) with a size cap, then load()s
+/// it. I/O problems are IO_CANNOT_READ / LIMIT_FILE_SIZE; `io_error` is set
+/// to true for them (so the caller can exit 3).
+[[nodiscard]] std::optional<Document> load_file(const std::string& path, const LoadOptions& options,
+                                                diag::DiagnosticSink& sink, bool* io_error = nullptr);
+
+}  // namespace hsfanim::model

@@ -1,0 +1,340 @@
+// Key rules K1-K4 (check.h): the values of each keyframe item against its
+// interpolator (arity, unit quaternions, colours in 0..1, affine matrices),
+// which modifiers each interpolator and the Timeline understand, and the
+// InstanceCreate fields, the AxisRot axis and the Pos Direction.
+//
+// K3, what accepts which modifier (keys; the interpolator's Modifiers attribute
+// is the same list unless said otherwise):
+//
+//   Pos ................ l t b d f fl ea *
+//   Trail .............. l t b d ea *          (f, fl: a trail has no orientation)
+//   QuatRot ............ l b d [es N] * r ea
+//   AxisRot ............ l t b d ea            (+ v x y z, in Modifiers only)
+//   Scale, Color ....... l t b d ea c
+//   VertexMorph, ColorMorph  l d
+//   Matrix, SegSwitch, AttSwitch, SegMove, InstanceCreate  d
+//   Timeline entries and Modifiers  l t b d ea
+//
+// Decisions where DECISIONS.md and the HOOPS reference are silent:
+// - '*' is accepted on keys only, never in a Modifiers attribute: "keep the
+//   previous value" as a default for every key would turn every key into a
+//   copy of the first, and HOOPS reads '*' per key (reference §6.7).
+// - 'ea' is accepted on QuatRot keys. Easing remaps time within a segment,
+//   whatever the curve, and it is accepted on AxisRot, Scale and Color; there
+//   is no reason a rotation given as a quaternion should not ease when one
+//   given as an angle does.
+// - 't' is refused on QuatRot: Kochanek-Bartels is defined on vectors, and
+//   the quaternion curves of the format are SLERP and squad (DECISIONS §3.4).
+// - 'c' (HOOPS's "constant", which it tolerates and ignores on scale and
+//   colour keys) stays accepted there, where it is documented as harmless,
+//   and is refused elsewhere.
+// - '[es N]' and 'r' are accepted in QuatRot's Modifiers as defaults for all
+//   its keys; 'v' (the axis) only in AxisRot's Modifiers, never on a key.
+//
+// K1 further: a '*' key without numbers is complete on Pos, Trail and
+// QuatRot; a key that holds a string where numbers are expected is a
+// KEY_ARITY ("0 numbers and a string"), so that a bare misspelt word is not
+// silently read as nothing. Values are judged (K2) only on keys of the right
+// arity, so one mistake gives one diagnostic.
+// K2 also covers TargetObject Rotation, the other quaternion of the format.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rules.h"
+
+namespace hsfanim::check {
+namespace {
+
+using diag::Code;
+using model::InterpKind;
+using model::Modifiers;
+using model::ModKind;
+
+// ---- modifier applicability (K3) --------------------------------------------------------
+
+using ModSet = std::uint32_t;
+
+constexpr ModSet bit(ModKind k) { return ModSet{1} << static_cast<unsigned>(k); }
+
+constexpr ModSet kL = bit(ModKind::linear), kT = bit(ModKind::tcb), kB = bit(ModKind::hermite),
+                 kD = bit(ModKind::discrete), kF = bit(ModKind::follow),
+                 kFl = bit(ModKind::follow_linear), kEa = bit(ModKind::ease),
+                 kHold = bit(ModKind::hold), kEs = bit(ModKind::spins), kR = bit(ModKind::relative),
+                 kV = bit(ModKind::axis), kC = bit(ModKind::constant);
+
+constexpr ModSet kTimelineMods = kL | kT | kB | kD | kEa;
+
+// Modifiers a key of `kind` understands; a Modifiers attribute understands the
+// same except '*', plus the axis on AxisRot (see the top of this file).
+ModSet key_modifiers(InterpKind kind) {
+    switch (kind) {
+        case InterpKind::pos: return kL | kT | kB | kD | kF | kFl | kEa | kHold;
+        case InterpKind::trail: return kL | kT | kB | kD | kEa | kHold;
+        case InterpKind::quat_rot: return kL | kB | kD | kEs | kHold | kR | kEa;
+        case InterpKind::axis_rot: return kL | kT | kB | kD | kEa;
+        case InterpKind::scale:
+        case InterpKind::color: return kL | kT | kB | kD | kEa | kC;
+        case InterpKind::vertex_morph:
+        case InterpKind::color_morph: return kL | kD;
+        case InterpKind::matrix:
+        case InterpKind::seg_switch:
+        case InterpKind::att_switch:
+        case InterpKind::seg_move:
+        case InterpKind::instance_create: return kD;
+    }
+    return 0;
+}
+
+ModSet default_modifiers(InterpKind kind) {
+    ModSet s = key_modifiers(kind) & ~kHold;
+    if (kind == InterpKind::axis_rot) s |= kV;
+    return s;
+}
+
+const char* canonical_name(ModKind k) {
+    switch (k) {
+        case ModKind::linear: return "l";
+        case ModKind::tcb: return "t";
+        case ModKind::hermite: return "b";
+        case ModKind::discrete: return "d";
+        case ModKind::follow: return "f";
+        case ModKind::follow_linear: return "fl";
+        case ModKind::ease: return "ea";
+        case ModKind::hold: return "*";
+        case ModKind::spins: return "es";
+        case ModKind::relative: return "r";
+        case ModKind::axis: return "v";
+        case ModKind::constant: return "c";
+    }
+    return "?";
+}
+
+constexpr bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+
+// The modifier's name as written at `at`: "fl", "*", or "es" for "[es 2]". A token that came
+// out of a character reference has no letters at its offset; its canonical name serves then.
+std::string written_name(const Context& ctx, const Modifiers::Token& token) {
+    const std::string_view src = ctx.doc.source->text();
+    std::size_t i = token.at;
+    if (i < src.size() && src[i] == '*') return "*";
+    if (i < src.size() && src[i] == '[') {
+        ++i;
+        while (i < src.size() &&
+               (src[i] == ' ' || src[i] == '\t' || src[i] == '\n' || src[i] == '\r')) {
+            ++i;
+        }
+    }
+    const std::size_t begin = i;
+    while (i < src.size() && is_letter(src[i])) ++i;
+    if (i == begin) return canonical_name(token.kind);
+    return std::string(src.substr(begin, i - begin));
+}
+
+const char* article(std::string_view noun) {
+    return !noun.empty() && std::string_view("AEIOU").find(noun.front()) != std::string_view::npos
+               ? "an "
+               : "a ";
+}
+
+void check_modifiers(const Context& ctx, const Modifiers& m, ModSet accepted,
+                     const std::string& what, const std::string& path) {
+    for (std::uint8_t i = 0; i < m.token_count; ++i) {
+        const Modifiers::Token& token = m.tokens[i];
+        if ((accepted & bit(token.kind)) != 0) continue;
+        ctx.report(Code::MODIFIER_NOT_APPLICABLE, token.at, {written_name(ctx, token), what}, path);
+    }
+}
+
+// ---- arity (K1) -------------------------------------------------------------------------
+
+struct Arity {
+    std::uint16_t count;
+    const char* expected;
+    bool hold_may_be_empty;  // a '*' key may have no numbers
+};
+
+// A count of 0 marks the interpolators whose keys are strings.
+Arity arity(InterpKind kind) {
+    switch (kind) {
+        case InterpKind::pos:
+        case InterpKind::trail: return {3, "3 (x y z)", true};
+        case InterpKind::scale: return {3, "3 (sx sy sz)", false};
+        case InterpKind::color: return {3, "3 (r g b)", false};
+        case InterpKind::quat_rot: return {4, "4 (x y z w)", true};
+        case InterpKind::axis_rot: return {1, "1 angle in degrees", false};
+        case InterpKind::matrix: return {16, "16", false};
+        case InterpKind::seg_switch:
+        case InterpKind::att_switch:
+        case InterpKind::seg_move:
+        case InterpKind::instance_create:
+        case InterpKind::vertex_morph:
+        case InterpKind::color_morph: break;
+    }
+    return {0, "", false};
+}
+
+// The item as written, on one line and of bounded length, for messages.
+std::string item_text(const Context& ctx, const model::Key& key) {
+    constexpr std::size_t max_len = 60;
+    const std::string_view src = ctx.doc.source->text();
+    const std::size_t end = std::min<std::size_t>(key.end, src.size());
+    const std::size_t begin = std::min<std::size_t>(key.at, end);
+    std::string out;
+    bool space = false;
+    for (const char c : src.substr(begin, end - begin)) {
+        if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+            space = true;
+            continue;
+        }
+        if (space && !out.empty()) out += ' ';
+        space = false;
+        out += c;
+    }
+    if (out.size() > max_len) out = out.substr(0, max_len - 3) + "...";
+    return out;
+}
+
+// True when the key has the numbers K2 can judge.
+bool check_arity(const Context& ctx, const model::Interpolator& ip, const model::Key& key) {
+    const Arity a = arity(ip.kind);
+    if (a.count == 0) {
+        if (!key.has_text || key.count != 0) {
+            ctx.report(Code::KEY_STRING_EXPECTED, key.at,
+                       {interpolator_label(ip), item_text(ctx, key)}, ip.path);
+        }
+        return false;
+    }
+    const bool hold = key.modifiers.hold;
+    if (a.hold_may_be_empty && hold && key.count == 0 && !key.has_text) return false;
+    if (key.count == a.count && !key.has_text) return true;
+    std::string noun = key.count == 1 ? "number" : "numbers";
+    if (key.has_text) noun += " and a string";
+    std::string expected = a.expected;
+    if (a.hold_may_be_empty && hold) expected += ", or none after '*'";
+    ctx.report(Code::KEY_ARITY, key.at,
+               {interpolator_label(ip), std::to_string(key.count), noun, expected}, ip.path);
+    return false;
+}
+
+// ---- values (K2) ------------------------------------------------------------------------
+
+std::string compact(double v) { return fmt::format("{:g}", v); }
+
+void check_quaternion(const Context& ctx, const double* q, model::Offset at,
+                      const std::string& path) {
+    if (q[0] == 0 && q[1] == 0 && q[2] == 0 && q[3] == 0) {
+        ctx.report(Code::KEY_QUAT_ZERO, at, {}, path);
+        return;
+    }
+    const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    // 0.01 accepts the six decimals HOOPS writes (0.707107) and hand-typed
+    // values such as 0.7071, while catching swapped or mistyped components.
+    if (std::fabs(len - 1) > 0.01) {
+        ctx.report(Code::KEY_QUAT_NOT_UNIT, at, {fmt::format("{:.4g}", len)}, path);
+    }
+}
+
+void check_values(const Context& ctx, const model::Interpolator& ip, const model::Key& key) {
+    const double* v = ip.numbers.data() + key.first;
+    switch (ip.kind) {
+        case InterpKind::quat_rot: check_quaternion(ctx, v, key.at, ip.path); break;
+        case InterpKind::color:
+            for (std::size_t i = 0; i < 3; ++i) {
+                if (v[i] < 0 || v[i] > 1) {
+                    ctx.report(Code::KEY_COLOR_RANGE, key.at, {compact(v[i])}, ip.path);
+                }
+            }
+            break;
+        case InterpKind::matrix: {
+            // HOOPS order, row vectors: the last column is (0 0 0 1).
+            constexpr double tolerance = 1e-6;
+            for (const std::size_t i :
+                 {std::size_t{3}, std::size_t{7}, std::size_t{11}, std::size_t{15}}) {
+                const double expected = i == 15 ? 1.0 : 0.0;
+                if (std::fabs(v[i] - expected) > tolerance) {
+                    ctx.report(Code::KEY_MATRIX_NOT_AFFINE, key.at,
+                               {std::to_string(i), compact(v[i]), compact(expected)}, ip.path);
+                }
+            }
+            break;
+        }
+        default: break;
+    }
+}
+
+// ---- instance keys, axis, direction (K4) ------------------------------------------------
+
+bool three_fields(std::string_view text) {
+    const std::size_t a = text.find("$$");
+    if (a == std::string_view::npos) return false;
+    const std::size_t b = text.find("$$", a + 2);
+    if (b == std::string_view::npos) return false;
+    // The segment to create and the one to include are targets and cannot be empty; the colour
+    // may be, meaning none is set.
+    return a != 0 && b != a + 2 && text.find("$$", b + 2) == std::string_view::npos;
+}
+
+bool is_zero(const model::Vec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
+
+void check_interpolator(const Context& ctx, const model::Interpolator& ip) {
+    const std::string element = model::element_name(ip.kind);
+    const std::string key_what = article(element) + element + " key";
+    const ModSet key_mods = key_modifiers(ip.kind);
+
+    check_modifiers(ctx, ip.modifiers, default_modifiers(ip.kind),
+                    std::string("the Modifiers of ") + article(element) + element,
+                    ip.path + "/@Modifiers");
+    if (ip.kind == InterpKind::axis_rot && ip.modifiers.axis && is_zero(*ip.modifiers.axis)) {
+        ctx.report(Code::AXIS_ZERO, ip.modifiers_attr.value_at, {}, ip.path + "/@Modifiers");
+    }
+    if (ip.kind == InterpKind::pos && ip.direction.value && is_zero(*ip.direction.value)) {
+        ctx.report(Code::DIRECTION_ZERO, ip.direction.value_at, {}, ip.path + "/@Direction");
+    }
+
+    for (const model::Key& key : ip.keys) {
+        // A key the parser refused has partial values; judging them would repeat its error.
+        if (!key.refused) {
+            if (check_arity(ctx, ip, key)) check_values(ctx, ip, key);
+            if (ip.kind == InterpKind::instance_create && key.has_text && key.count == 0 &&
+                !three_fields(key.text)) {
+                ctx.report(Code::KEY_INSTANCE_FIELDS, key.at, {key.text}, ip.path);
+            }
+        }
+        check_modifiers(ctx, key.modifiers, key_mods, key_what, ip.path);
+    }
+}
+
+void check_timeline(const Context& ctx, const model::Timeline& t) {
+    check_modifiers(ctx, t.modifiers, kTimelineMods, "the Modifiers of a Timeline",
+                    t.path + "/@Modifiers");
+    for (const model::TimelineEntry& e : t.entries) {
+        check_modifiers(ctx, e.modifiers, kTimelineMods, "a Timeline entry", t.path);
+    }
+}
+
+}  // namespace
+
+void check_keys(const Context& ctx) {
+    for (const ResolvedAnimation& a : ctx.resolved.animations) {
+        // An instance's own Timeline and interpolators are ignored (rules_instancing says so);
+        // judging their contents would only add noise.
+        if (a.is_instance()) continue;
+        for (const model::Timeline& t : a.node->timelines) check_timeline(ctx, t);
+        for (const model::Interpolator& ip : a.node->interpolators)
+            check_interpolator(ctx, ip);
+    }
+    for (const model::TargetObject& t : ctx.doc.animdef.target_objects) {
+        if (t.rotation.value) {
+            check_quaternion(ctx, t.rotation.value->data(), t.rotation.value_at,
+                             t.path + "/@Rotation");
+        }
+    }
+}
+
+}  // namespace hsfanim::check

@@ -1,0 +1,102 @@
+// Timing rules T1-T3 (check.h): one Timeline per animation, well-formed
+// ticks, and the keys-against-ticks rule of DECISIONS.md §4.
+#include <cstdint>
+
+#include "rules.h"
+
+namespace hsfanim::check {
+namespace {
+
+using diag::Code;
+
+constexpr std::int64_t kMaxTick = 2147483647;  // ticks are stored as uint32 below 2^31
+
+void check_ticks(const Context& ctx, const model::Timeline& t) {
+    if (t.entries.empty()) {
+        ctx.report(Code::TIMELINE_EMPTY, t.at, {}, t.path);
+        return;
+    }
+    const model::TimelineEntry* prev = nullptr;
+    for (const model::TimelineEntry& e : t.entries) {
+        if (e.tick < 0) {
+            ctx.report(Code::TICK_NEGATIVE, e.at, {std::to_string(e.tick)}, t.path);
+        } else if (e.tick > kMaxTick) {
+            ctx.report(Code::TICK_RANGE, e.at, {std::to_string(e.tick), std::to_string(kMaxTick)}, t.path);
+        }
+        if (prev != nullptr && e.tick <= prev->tick) {
+            ctx.report(Code::TICK_NOT_INCREASING, e.at, {std::to_string(e.tick), std::to_string(prev->tick)},
+                       t.path)
+                .note(ctx.at(prev->at), "previous tick here");
+        }
+        prev = &e;
+    }
+}
+
+// "tick 30 is" / "ticks 20 and 30 are" / "ticks 20, 30 and 40 are" / "the last 7 ticks are".
+std::string list_phrase(const std::vector<std::string>& items, const char* one, const char* many,
+                        const char* is, const char* are) {
+    std::string s;
+    if (items.size() > 4) return std::string("the last ") + std::to_string(items.size()) + " " + many + " " + are;
+    s = items.size() == 1 ? one : many;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        s += i == 0 ? " " : (i + 1 == items.size() ? " and " : ", ");
+        s += items[i];
+    }
+    return s + " " + (items.size() == 1 ? is : are);
+}
+
+void check_counts(const Context& ctx, const model::Timeline& t, const model::Interpolator& ip) {
+    const std::size_t n = t.entries.size();
+    const std::size_t m = ip.keys.size();
+    const std::string label = interpolator_label(ip);
+    if (m == 0) {
+        ctx.report(Code::INTERPOLATOR_EMPTY, ip.at, {label}, ip.path);
+        return;
+    }
+    if (n == 0 || t.malformed || ip.malformed) return;  // counting would repeat an earlier error
+    if (m < n) {
+        std::vector<std::string> unused;
+        for (std::size_t i = m; i < n; ++i) unused.push_back(std::to_string(t.entries[i].tick));
+        ctx.report(Code::TIMELINE_UNUSED, ip.at,
+                   {label, std::to_string(m), std::to_string(n), list_phrase(unused, "tick", "ticks", "is", "are")},
+                   ip.path);
+    } else if (m > n && m % n != 0) {
+        ctx.report(Code::KEYS_NOT_MULTIPLE, ip.at, {label, std::to_string(m), std::to_string(n)}, ip.path)
+            .note(ctx.at(t.at), "the Timeline with " + std::to_string(n) + " ticks is here");
+    } else if (m > n) {
+        // Keyframe j sits at position j/k; those with j > k(n-1) lie past the last tick.
+        const std::size_t k = m / n;
+        const std::size_t first_past = k * (n - 1) + 1;
+        std::vector<std::string> keys;
+        for (std::size_t j = first_past; j < m; ++j) keys.push_back(std::to_string(j + 1));
+        ctx.report(Code::KEYS_PAST_END, ip.keys[first_past].at,
+                   {label, std::to_string(m), std::to_string(n), list_phrase(keys, "key", "keys", "lies", "lie"),
+                    std::to_string(t.entries.back().tick)},
+                   ip.path);
+    }
+}
+
+}  // namespace
+
+void check_timing(const Context& ctx) {
+    for (const ResolvedAnimation& a : ctx.resolved.animations) {
+        const model::Animation& node = *a.node;
+        if (a.is_instance()) continue;  // instances use their source's Timeline (rules_instancing)
+        if (node.timelines.empty()) {
+            // A pure grouping animation (children, no interpolators) needs none.
+            if (!node.interpolators.empty() || node.children.empty()) {
+                ctx.report(Code::TIMELINE_MISSING, node.at, {animation_ref(ctx, a)}, node.path);
+            }
+            continue;
+        }
+        for (std::size_t i = 1; i < node.timelines.size(); ++i) {
+            ctx.report(Code::TIMELINE_DUPLICATE, node.timelines[i].at, {animation_ref(ctx, a)},
+                       node.timelines[i].path)
+                .note(ctx.at(node.timelines[0].at), "first Timeline here");
+        }
+        for (const model::Timeline& t : node.timelines) check_ticks(ctx, t);
+        for (const model::Interpolator& ip : node.interpolators) check_counts(ctx, node.timelines[0], ip);
+    }
+}
+
+}  // namespace hsfanim::check

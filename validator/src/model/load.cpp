@@ -1,0 +1,279 @@
+// load(): the checks that come before any parsing (size, binary data,
+// encoding), the one-time libxml2 set-up, and file reading with a size cap.
+// See reliability.md §1.9 for why each step is here.
+#include "hsfanim/model/load.h"
+
+#include <fcntl.h>
+#include <libxml/catalog.h>
+#include <libxml/parser.h>
+#include <libxml/xmlschemas.h>
+#include <libxml/xmlschemastypes.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "hsfanim/schema/xsd.h"
+#include "xml_reader.h"
+
+namespace hsfanim::model {
+namespace {
+
+using diag::Code;
+using diag::Location;
+
+// libxml2 must never open anything: no DTD, entity, schema or catalog file,
+// no URL. DOCTYPE is refused before any of these could be asked for; this
+// loader is the second wall.
+xmlParserInputPtr refuse_external(const char*, const char*, xmlParserCtxtPtr) { return nullptr; }
+
+struct SchemaCache {
+    SchemaCache() = default;
+    SchemaCache(const SchemaCache&) = delete;
+    SchemaCache& operator=(const SchemaCache&) = delete;
+    ~SchemaCache() {
+        for (auto& [text, schema] : compiled) xmlSchemaFree(schema);  // null-safe
+    }
+
+    std::mutex mutex;
+    std::map<std::string, xmlSchemaPtr, std::less<>> compiled;  // XSD text -> schema (null: failed)
+    std::map<std::string, std::string, std::less<>> errors;
+};
+
+SchemaCache& cache() {
+    static SchemaCache c;
+    return c;
+}
+
+void collect_schema_error(void* ud, xmlErrorPtr e) {
+    if (e != nullptr && e->message != nullptr && e->level >= XML_ERR_ERROR) {
+        auto* out = static_cast<std::string*>(ud);
+        if (out->empty()) *out = e->message;
+    }
+}
+
+void init_libxml() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        xmlInitParser();
+        xmlSchemaInitTypes();  // lazily and racily initialised by 2.9.14 otherwise
+        xmlCatalogSetDefaults(XML_CATA_ALLOW_NONE);
+        xmlSetExternalEntityLoader(&refuse_external);
+    });
+}
+
+// Returns the compiled schema for `xsd`, compiling it on first use.
+xmlSchemaPtr schema_for(std::string_view xsd, std::string* error) {
+    init_libxml();
+    SchemaCache& c = cache();
+    std::lock_guard lock(c.mutex);
+    if (auto it = c.compiled.find(xsd); it != c.compiled.end()) {
+        if (it->second == nullptr) *error = c.errors[std::string(xsd)];
+        return it->second;
+    }
+    std::string message;
+    xmlSchemaPtr schema = nullptr;
+    if (xmlSchemaParserCtxtPtr pc = xmlSchemaNewMemParserCtxt(xsd.data(), static_cast<int>(xsd.size()))) {
+        xmlSchemaSetParserStructuredErrors(pc, &collect_schema_error, &message);
+        schema = xmlSchemaParse(pc);
+        xmlSchemaFreeParserCtxt(pc);
+    }
+    if (schema == nullptr && message.empty()) message = "xmlSchemaParse failed";
+    while (!message.empty() && message.back() == '\n') message.pop_back();
+    c.compiled.emplace(std::string(xsd), schema);
+    if (schema == nullptr) {
+        c.errors[std::string(xsd)] = message;
+        *error = message;
+    }
+    return schema;
+}
+
+std::string_view schema_text(const LoadOptions& options) {
+    return options.schema_override.empty() ? schema::xsd() : std::string_view(options.schema_override);
+}
+
+bool istarts_with(std::string_view s, std::string_view prefix) {
+    if (s.size() < prefix.size()) return false;
+    for (std::size_t i = 0; i < prefix.size(); ++i) {
+        const char a = static_cast<char>(s[i] | 0x20);
+        if (a != prefix[i]) return false;
+    }
+    return true;
+}
+
+// The encoding named by the XML declaration, or empty.
+std::string_view declared_encoding(std::string_view text) {
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+    if (text.substr(0, 5) != "<?xml") return {};
+    const std::size_t close = text.find("?>");
+    const std::string_view decl = text.substr(0, close);
+    const std::size_t e = decl.find("encoding");
+    if (e == std::string_view::npos) return {};
+    std::size_t i = decl.find_first_of("\"'", e);
+    if (i == std::string_view::npos) return {};
+    const char q = decl[i++];
+    const std::size_t j = decl.find(q, i);
+    if (j == std::string_view::npos) return {};
+    return decl.substr(i, j - i);
+}
+
+// Refuses what is not UTF-8 XML text before libxml2 sees it.
+bool precheck(const diag::SourcePtr& src, const LoadOptions& options, diag::DiagnosticSink& sink) {
+    const std::string_view t = src->text();
+    if (t.size() > options.max_file_size) {
+        sink.report(Code::LIMIT_FILE_SIZE, Location::file(src),
+                    {std::to_string(t.size()), std::to_string(options.max_file_size)});
+        return false;
+    }
+    if (t.size() >= 2 && static_cast<unsigned char>(t[0]) == 0x1F && static_cast<unsigned char>(t[1]) == 0x8B) {
+        sink.report(Code::IO_NOT_TEXT, Location::file(src), {"gzip-compressed data"});
+        return false;
+    }
+    if (t.size() >= 8 && t.substr(4, 4) == "HSFA") {
+        sink.report(Code::IO_NOT_TEXT, Location::file(src), {"a compiled .hsfa file"});
+        return false;
+    }
+    if (t.size() >= 2 && ((t[0] == '\xFE' && t[1] == '\xFF') || (t[0] == '\xFF' && t[1] == '\xFE'))) {
+        sink.report(Code::XML_ENCODING, Location::at(src, 0), {"UTF-16"});
+        return false;
+    }
+    const std::string_view head = t.substr(0, 4096);
+    if (head.find('\0') != std::string_view::npos) {
+        sink.report(Code::IO_NOT_TEXT, Location::file(src), {"binary data"});
+        return false;
+    }
+    const std::string_view enc = declared_encoding(t);
+    if (!enc.empty() && !istarts_with(enc, "utf-8") && !istarts_with(enc, "utf8") &&
+        !istarts_with(enc, "us-ascii") && !istarts_with(enc, "ascii")) {
+        const std::size_t at = t.find(enc);
+        sink.report(Code::XML_ENCODING, Location::at(src, static_cast<diag::Offset>(at)), {std::string(enc)});
+        return false;
+    }
+    return true;
+}
+
+// On a parse failure: does the text look like HOOPS's own XML dialect
+// (reference §1.1: unquoted integer attributes such as `Loop = 0`)? Returns
+// the offset of the first unquoted attribute value inside a start tag.
+std::optional<diag::Offset> hoops_dialect_hint(std::string_view t) {
+    bool in_tag = false;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const char c = t[i];
+        if (!in_tag) {
+            in_tag = c == '<' && i + 1 < t.size() && t[i + 1] != '?' && t[i + 1] != '!' && t[i + 1] != '/';
+            continue;
+        }
+        if (c == '>') {
+            in_tag = false;
+        } else if (c == '"' || c == '\'') {
+            const std::size_t close = t.find(c, i + 1);
+            if (close == std::string_view::npos) return std::nullopt;
+            i = close;
+        } else if (c == '=') {
+            std::size_t j = i + 1;
+            while (j < t.size() && (t[j] == ' ' || t[j] == '\t')) ++j;
+            if (j < t.size() && t[j] != '"' && t[j] != '\'') return static_cast<diag::Offset>(j);
+        }
+    }
+    return std::nullopt;
+}
+
+// Reads all of `fd` up to `cap` + 1 bytes (so that "too large" is detectable).
+bool read_all(int fd, std::size_t cap, std::string& out, int& err) {
+    out.clear();
+    char buf[1 << 16];
+    while (out.size() <= cap) {
+        const ssize_t n = ::read(fd, buf, sizeof buf);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            err = errno;
+            return false;
+        }
+        if (n == 0) break;
+        out.append(buf, static_cast<std::size_t>(n));
+    }
+    return true;
+}
+
+}  // namespace
+
+bool initialize(const LoadOptions& options, diag::DiagnosticSink& sink) {
+    std::string error;
+    if (schema_for(schema_text(options), &error) == nullptr) {
+        sink.report(Code::INTERNAL_ERROR, Location{}, {"the schema does not compile: " + error});
+        return false;
+    }
+    return true;
+}
+
+std::optional<Document> load(std::string_view bytes, std::string display_name, const LoadOptions& options,
+                             diag::DiagnosticSink& sink) {
+    auto source = std::make_shared<const diag::SourceFile>(std::move(display_name), std::string(bytes));
+    if (!precheck(source, options, sink)) return std::nullopt;
+    xmlSchemaPtr schema = nullptr;
+    if (options.validate_schema) {
+        std::string error;
+        schema = schema_for(schema_text(options), &error);
+        if (schema == nullptr) {
+            sink.report(Code::INTERNAL_ERROR, Location::file(source), {"the schema does not compile: " + error});
+            return std::nullopt;
+        }
+    } else {
+        init_libxml();
+    }
+    auto doc = read_xml(source, schema, options, sink);
+    if (!doc && sink.saw_phase(diag::Phase::xml)) {
+        if (auto at = hoops_dialect_hint(source->text())) {
+            const auto line = source->line_col(*at).line;
+            sink.report(Code::XML_HOOPS_DIALECT, Location::at(source, *at),
+                        {"an unquoted attribute value on line " + std::to_string(line)});
+        }
+    }
+    return doc;
+}
+
+std::optional<Document> load_file(const std::string& path, const LoadOptions& options, diag::DiagnosticSink& sink,
+                                  bool* io_error) {
+    const auto fail_io = [&](std::string why) -> std::optional<Document> {
+        sink.report(Code::IO_CANNOT_READ, Location{}, {path, std::move(why)});
+        if (io_error != nullptr) *io_error = true;
+        return std::nullopt;
+    };
+    std::string bytes;
+    int err = 0;
+    const std::string name = path == "-" ? "<stdin>" : path;
+    if (path == "-") {
+        if (!read_all(STDIN_FILENO, options.max_file_size, bytes, err)) return fail_io(std::strerror(err));
+    } else {
+        const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0) return fail_io(std::strerror(errno));
+        struct stat st {};
+        if (::fstat(fd, &st) != 0) {
+            err = errno;
+            ::close(fd);
+            return fail_io(std::strerror(err));
+        }
+        if (S_ISDIR(st.st_mode)) {
+            ::close(fd);
+            return fail_io("is a directory");
+        }
+        // Refuse a large regular file before reading a byte of it.
+        if (S_ISREG(st.st_mode) && static_cast<std::size_t>(st.st_size) > options.max_file_size) {
+            ::close(fd);
+            auto src = std::make_shared<const diag::SourceFile>(name, std::string());
+            sink.report(Code::LIMIT_FILE_SIZE, Location::file(src),
+                        {std::to_string(st.st_size), std::to_string(options.max_file_size)});
+            return std::nullopt;
+        }
+        const bool ok = read_all(fd, options.max_file_size, bytes, err);
+        ::close(fd);
+        if (!ok) return fail_io(std::strerror(err));
+    }
+    return load(bytes, name, options, sink);
+}
+
+}  // namespace hsfanim::model
