@@ -35,6 +35,10 @@ find_package(Threads REQUIRED)
 function(hsfanim_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wconversion -Wsign-conversion
                                            -Wnon-virtual-dtor -Wold-style-cast)
+  # GCC 12 reports -Wrestrict inside libstdc++'s operator+(const char*, string&&)
+  # at -O2 and above, a false positive fixed in GCC 13 (GCC bug 105651).
+  target_compile_options(${target} PRIVATE
+    $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
   if(HSFANIM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
