@@ -198,3 +198,18 @@ TEST_CASE("reader: entities and character references in attributes and keys") {
 
 }  // namespace
 }  // namespace hsfanim
+
+namespace hsfanim {
+namespace {
+
+TEST_CASE("reader: inputs above libxml2's 10 MB look-ahead limit are read") {
+    // Given to the push parser in one piece, more than XML_MAX_LOOKUP_LIMIT
+    // bytes failed with "Huge input lookup"; the reader feeds it in chunks.
+    std::string xml = "<Animdef>";
+    xml.append(std::size_t{11} << 20, ' ');
+    xml += "<Bogus/></Animdef>";
+    CHECK(test::lint(xml).text == "t.xml:1:11534346: warning: unknown element 'Bogus' [UNKNOWN_ELEMENT]\n");
+}
+
+}  // namespace
+}  // namespace hsfanim

@@ -742,7 +742,17 @@ std::optional<Document> Reader::run(xmlSchemaPtr schema) {
     bool ok = ctxt_ != nullptr;
     if (ok) {
         xmlCtxtUseOptions(ctxt_, XML_PARSE_NONET | XML_PARSE_BIG_LINES);
-        xmlParseChunk(ctxt_, text_.data(), static_cast<int>(text_.size()), 1);
+        // Feed the push parser in chunks: given everything at once it looks
+        // ahead over the whole input and refuses inputs above 10 MB ("Huge
+        // input lookup", XML_MAX_LOOKUP_LIMIT), which XML_PARSE_HUGE would lift
+        // only together with every other limit. Offsets stay exact: they come
+        // from xmlByteConsumed() and our own copy of the bytes.
+        constexpr std::size_t kChunk = std::size_t{1} << 18;
+        for (std::size_t off = 0; off < text_.size() && !stopped_ && ctxt_->wellFormed != 0; off += kChunk) {
+            const std::size_t n = std::min(kChunk, text_.size() - off);
+            xmlParseChunk(ctxt_, text_.data() + off, static_cast<int>(n), 0);
+        }
+        xmlParseChunk(ctxt_, nullptr, 0, 1);
         // A stopped parse still looks well-formed (errNo 111): judge by our flags.
         ok = !stopped_ && ctxt_->wellFormed != 0 && ctxt_->errNo == 0 && saw_root_;
         if (!ok && !stopped_ && !malformed_reported_) {
