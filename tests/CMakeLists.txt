@@ -20,3 +20,4 @@ add_custom_target(update-goldens
   COMMENT "Rewriting the corpus goldens")
 
 add_subdirectory(cli)
+add_subdirectory(man)

@@ -9,7 +9,8 @@ namespace hsfanim::tool {
 
 int run_explain(int argc, char** argv) {
     Options o({{"help", 'h', false, "", "show this help and exit"},
-               {"list", 0, false, "", "list every code with its severity and summary"}},
+               {"list", 0, false, "", "list every code with its severity and summary"},
+               {"roff", 0, false, "", "print the catalogue as man-page source (for man/hsfanim-lint.1)"}},
               argc, argv, 2);
     if (!o.error().empty()) return usage_error("explain", o.error());
     if (o.has("help")) {
@@ -21,6 +22,24 @@ int run_explain(int argc, char** argv) {
                      "Options:\n"
                   << o.help()
                   << "\nExit status: 0 ok, 2 usage error or unknown code.\n";
+        return exit_ok;
+    }
+    if (o.has("roff")) {
+        // The DIAGNOSTICS section of hsfanim-lint(1) is generated from this.
+        const auto esc = [](std::string_view t) {
+            std::string out;
+            for (char ch : t) {
+                if (ch == '\\') out += "\\e";
+                else if (ch == '-') out += "\\-";
+                else out += ch;
+            }
+            if (!out.empty() && (out[0] == '.' || out[0] == '\'')) out.insert(0, "\\&");
+            return out;
+        };
+        for (const diag::CodeInfo& c : diag::catalogue()) {
+            std::cout << ".TP\n.B " << c.id << "\n(" << diag::to_string(c.severity) << ", "
+                      << diag::to_string(c.phase) << ") " << esc(c.summary) << "\n" << esc(c.explanation) << "\n";
+        }
         return exit_ok;
     }
     if (o.has("list")) {

@@ -1,0 +1,11 @@
+# The man pages: groff finds nothing to warn about, and every option that
+# --help lists is documented.
+find_program(GROFF groff REQUIRED)
+function(hsfanim_man_test page command)
+  add_test(NAME man.${page}
+           COMMAND ${CMAKE_COMMAND} -DPAGE=${ARGN} -DHSFANIM=$<TARGET_FILE:hsfanim> "-DCOMMAND=${command}"
+                   -DGROFF=${GROFF} -P ${PROJECT_SOURCE_DIR}/tests/cmake/check_man.cmake)
+endfunction()
+hsfanim_man_test(hsfanim "" ${PROJECT_SOURCE_DIR}/man/hsfanim.1)
+hsfanim_man_test(hsfanim-explain explain ${PROJECT_SOURCE_DIR}/man/hsfanim-explain.1)
+hsfanim_man_test(hsfanim-lint lint ${PROJECT_BINARY_DIR}/man/hsfanim-lint.1)
