@@ -5,15 +5,21 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/hsfanim_add_test.cmake)
 # ctest test per doctest test case.
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
 hsfanim_add_test(hsfanim_unit_tests ${unit_sources})
-target_link_libraries(hsfanim_unit_tests PRIVATE hsfanim::check)
+target_link_libraries(hsfanim_unit_tests PRIVATE hsfanim::check hsfanim::lower hsfanim::schema_fbs)
 target_include_directories(hsfanim_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/validator/src)
 
 # The golden corpus: every case under corpus/valid and corpus/invalid.
 add_executable(corpus_runner support/corpus_runner.cpp)
 hsfanim_warnings(corpus_runner)
 find_program(XMLLINT xmllint REQUIRED)
+# With flatc, every compiled valid case must also decode with the installed schema alone.
+find_program(FLATC flatc)
+set(corpus_flatc "")
+if(FLATC)
+  set(corpus_flatc --flatc ${FLATC} ${PROJECT_SOURCE_DIR}/schema/hsfanim.fbs)
+endif()
 add_test(NAME corpus COMMAND corpus_runner $<TARGET_FILE:hsfanim> ${PROJECT_SOURCE_DIR}/corpus
-                             --xmllint ${XMLLINT} ${PROJECT_SOURCE_DIR}/schema/hsfanim.xsd)
+                             --xmllint ${XMLLINT} ${PROJECT_SOURCE_DIR}/schema/hsfanim.xsd ${corpus_flatc})
 add_custom_target(update-goldens
   COMMAND corpus_runner $<TARGET_FILE:hsfanim> ${PROJECT_SOURCE_DIR}/corpus --update
   DEPENDS corpus_runner hsfanim

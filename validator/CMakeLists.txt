@@ -27,6 +27,7 @@ hsfanim_warnings(hsfanim_model)
 add_library(hsfanim_check STATIC
   src/check/check.cpp
   src/check/resolve.cpp
+  src/check/interpolator_traits.cpp
   src/check/target.cpp
   src/check/suggest.cpp
   src/check/rules_structure.cpp

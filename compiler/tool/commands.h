@@ -15,5 +15,7 @@ enum Exit : int {
 
 int run_lint(int argc, char** argv);
 int run_explain(int argc, char** argv);
+int run_compile(int argc, char** argv);
+int run_dump(int argc, char** argv);
 
 }  // namespace hsfanim::tool

@@ -15,6 +15,8 @@ constexpr const char* kHelp =
     "\n"
     "Commands:\n"
     "  lint      check animation files and report problems\n"
+    "  compile   check animation files and compile them to .hsfa binaries\n"
+    "  dump      print a compiled .hsfa file as JSON\n"
     "  explain   tell what a diagnostic code means\n"
     "\n"
     "'hsfanim COMMAND --help' describes a command; 'man hsfanim' the whole tool.\n"
@@ -33,6 +35,8 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"lint", hsfanim::tool::run_lint},
+    {"compile", hsfanim::tool::run_compile},
+    {"dump", hsfanim::tool::run_dump},
     {"explain", hsfanim::tool::run_explain},
 };
 

@@ -52,3 +52,56 @@ hsfanim_cli_test(lint_max_issues EXIT 1 MATCH "1 more not shown" ARGS lint --max
 hsfanim_cli_test(explain_code EXIT 0 MATCH "TICK_NOT_INCREASING \\(error, semantic\\)" ARGS explain TICK_NOT_INCREASING)
 hsfanim_cli_test(explain_list EXIT 0 MATCH "KEYS_NOT_MULTIPLE +error" ARGS explain --list)
 hsfanim_cli_test(explain_unknown EXIT 2 MATCH "unknown code 'NOPE'" ARGS explain NOPE)
+
+# compile and dump. Outputs go to the build tree; a setup fixture empties it,
+# so "no output was written" can be checked by a later dump of the path.
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+add_test(NAME cli.compile_setup COMMAND ${CMAKE_COMMAND} -E rm -rf ${out})
+add_test(NAME cli.compile_setup_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${out})
+set_tests_properties(cli.compile_setup cli.compile_setup_dir PROPERTIES FIXTURES_SETUP compile_out)
+set_tests_properties(cli.compile_setup_dir PROPERTIES DEPENDS cli.compile_setup)
+# hsfanim_compile_test(NAME [AFTER test] ...): hsfanim_cli_test using the output fixture.
+function(hsfanim_compile_test name)
+  cmake_parse_arguments(C "" "AFTER" "" ${ARGN})
+  hsfanim_cli_test(${name} ${C_UNPARSED_ARGUMENTS})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED compile_out)
+  if(C_AFTER)
+    set_tests_properties(cli.${name} PROPERTIES DEPENDS cli.${C_AFTER})
+  endif()
+endfunction()
+
+hsfanim_cli_test(help_lists_compile EXIT 0 MATCH "compile .*dump" ARGS --help)
+hsfanim_cli_test(compile_help EXIT 0 MATCH "Usage: hsfanim compile .*--check.*Exit status: 0 all compiled" ARGS compile --help)
+hsfanim_cli_test(compile_no_input EXIT 2 MATCH "hsfanim compile: no input files" ARGS compile -o x.hsfa)
+hsfanim_cli_test(compile_no_output EXIT 2 MATCH "no output: give -o FILE.hsfa" ARGS compile data/ok.xml)
+hsfanim_cli_test(compile_bad_jobs EXIT 2 MATCH "--jobs needs a number from 1 to 256" ARGS compile -j 0 --check data/ok.xml)
+hsfanim_cli_test(compile_output_is_input EXIT 2 MATCH "output 'data/ok.xml' is the input itself" ARGS compile data/ok.xml -o data/ok.xml)
+hsfanim_cli_test(compile_several_to_file EXIT 2 MATCH "must be a directory .* for several inputs" ARGS compile data/ok.xml data/bad_ticks.xml -o x.hsfa)
+hsfanim_cli_test(compile_same_stem EXIT 2 MATCH "would both be compiled to" ARGS compile -o ${out}/dup/ data/ok.xml ${data}/ok.xml)
+hsfanim_cli_test(compile_missing_input EXIT 3 MATCH "cannot read 'missing.xml'.*IO_CANNOT_READ" ARGS compile --check missing.xml)
+hsfanim_cli_test(compile_unwritable EXIT 3 MATCH "ok.xml: error: cannot write 'data/ok.xml/x.hsfa': Not a directory .IO_CANNOT_WRITE." ARGS compile data/ok.xml -o data/ok.xml/x.hsfa)
+hsfanim_cli_test(compile_check_ok EXIT 0 NOMATCH "." ARGS compile --check data/ok.xml)
+hsfanim_cli_test(compile_check_invalid EXIT 1 MATCH "TICK_NOT_INCREASING" ARGS compile --check data/bad_ticks.xml)
+# The diagnostics are lint's, caret and summary included.
+hsfanim_cli_test(compile_prints_as_lint EXIT 1 MATCH "bad_ticks.xml:3:[0-9]+: error: tick 5 does not come after tick 10 .TICK_NOT_INCREASING.\n    3 \\|   0 10 5 20\n      \\|        \\^.*1 error, 0 warnings, 0 notes in 1 file \\(1 checked\\)" ARGS compile --check --color=never data/bad_ticks.xml)
+hsfanim_cli_test(compile_werror EXIT 1 MATCH "error: unknown attribute 'Colour'" ARGS compile --check -Werror data/unknown_attribute.xml)
+
+hsfanim_compile_test(compile_ok EXIT 0 NOMATCH "." ARGS compile data/ok.xml -o ${out}/ok.hsfa)
+hsfanim_compile_test(dump_compiled AFTER compile_ok EXIT 0
+  MATCH "\"file_identifier\": \"HSFA\",\n  \"format_version\": {\"major\": 1, \"minor\": 0},\n  \"name\": \"ok\".*\"axis\": {\"x\": 0.0, \"y\": 1.0, \"z\": 0.0}"
+  ARGS dump ${out}/ok.hsfa)
+hsfanim_compile_test(compile_invalid EXIT 1 MATCH "TICK_NOT_INCREASING" ARGS compile data/bad_ticks.xml -o ${out}/bad.hsfa)
+hsfanim_compile_test(compile_invalid_wrote_nothing AFTER compile_invalid EXIT 3 MATCH "cannot read" ARGS dump ${out}/bad.hsfa)
+hsfanim_compile_test(compile_check EXIT 0 ARGS compile --check data/ok.xml -o ${out}/check.hsfa)
+hsfanim_compile_test(compile_check_wrote_nothing AFTER compile_check EXIT 3 MATCH "cannot read" ARGS dump ${out}/check.hsfa)
+hsfanim_compile_test(compile_directory EXIT 1 MATCH "3 errors, 1 warning, 0 notes in 3 files \\(4 checked\\)" ARGS compile -j 2 -o ${out}/all/ ${data})
+hsfanim_compile_test(compile_directory_wrote_valid AFTER compile_directory EXIT 0 MATCH "\"name\": \"a\"" ARGS dump ${out}/all/unknown_attribute.hsfa)
+hsfanim_compile_test(compile_directory_skipped_invalid AFTER compile_directory EXIT 3 MATCH "cannot read" ARGS dump ${out}/all/two_errors.hsfa)
+
+hsfanim_cli_test(dump_help EXIT 0 MATCH "Usage: hsfanim dump" ARGS dump --help)
+hsfanim_cli_test(dump_no_input EXIT 2 MATCH "needs exactly one input file" ARGS dump)
+hsfanim_cli_test(dump_xml EXIT 0 MATCH "\"ticks\": \\[0, 10\\]" ARGS dump data/ok.xml)
+hsfanim_cli_test(dump_invalid_xml EXIT 1 MATCH "TICK_NOT_INCREASING" ARGS dump data/bad_ticks.xml)
+hsfanim_cli_test(dump_garbage EXIT 1 MATCH "not_hsfa.bin: not an .hsfa file \\(its identifier is" ARGS dump data/not_hsfa.bin)
+hsfanim_cli_test(dump_corrupt EXIT 1 MATCH "corrupt.hsfa: not a valid .hsfa file \\(the FlatBuffers verifier rejects it\\)" ARGS dump data/corrupt.hsfa)
+hsfanim_cli_test(dump_short EXIT 1 MATCH "not an .hsfa file \\(0 bytes\\)" ARGS dump --max-file-size 1000000 /dev/null)

@@ -1,6 +1,7 @@
 // The golden corpus runner.
 //
 //   corpus_runner HSFANIM CORPUS_DIR [--update] [--only GROUP]... [--xmllint XMLLINT XSD]
+//                 [--flatc FLATC FBS]
 //
 // For every case CORPUS_DIR/{valid,invalid}/<group>/<case>.xml it runs
 // `hsfanim lint --no-source --color=never [ARGS] <case>.xml` in the case's
@@ -16,17 +17,28 @@
 //   - with --xmllint: `xmllint --noout --schema XSD` agrees with lint on
 //     every well-formed case: valid for xmllint exactly when lint reports
 //     no SCHEMA_INVALID.
+// And for `hsfanim compile` (run with the same options into a temporary
+// directory):
+//   - it prints exactly what lint printed, and exits with lint's status;
+//   - an invalid case writes no output file;
+//   - a valid case compiles, twice to identical bytes, and `hsfanim dump` of
+//     the result is compared with <case>.json (rewritten by --update; a
+//     missing one fails);
+//   - with --flatc: `flatc --json --raw-binary FBS -- <case>.hsfa` decodes it.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <set>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -80,7 +92,7 @@ int main(int argc, char** argv) {
     const std::string hsfanim = fs::absolute(argv[1]).string();
     const fs::path corpus = argv[2];
     bool update = false;
-    std::string xmllint, xsd;
+    std::string xmllint, xsd, flatc, fbs;
     for (int i = 3; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--update") update = true;
@@ -89,12 +101,25 @@ int main(int argc, char** argv) {
             xsd = fs::absolute(argv[i + 2]).string();
             i += 2;
         }
+        if (a == "--flatc" && i + 2 < argc) {
+            flatc = argv[i + 1];
+            fbs = fs::absolute(argv[i + 2]).string();
+            i += 2;
+        }
     }
     std::set<std::string> only;
     for (int i = 3; i + 1 < argc; ++i) {
         if (std::string(argv[i]) == "--only") only.insert(argv[i + 1]);
     }
-    int agreements = 0;
+    int agreements = 0, compiled = 0, decoded = 0;
+
+    // Compiled outputs go to a fresh temporary directory, removed at the end.
+    std::string temp_template = (fs::temp_directory_path() / "hsfanim-corpus-XXXXXX").string();
+    if (::mkdtemp(temp_template.data()) == nullptr) {
+        std::cerr << "corpus_runner: cannot create a temporary directory\n";
+        return 2;
+    }
+    const fs::path temp = temp_template;
 
     int failures = 0, cases = 0, updated = 0;
     const auto fail = [&](const fs::path& p, const std::string& why) {
@@ -112,7 +137,7 @@ int main(int argc, char** argv) {
         std::sort(files.begin(), files.end());
         for (const fs::path& f : files) {
             const std::string ext = f.extension().string();
-            if (ext == ".diag" && !fs::exists(fs::path(f).replace_extension(".xml"))) {
+            if ((ext == ".diag" || ext == ".json") && !fs::exists(fs::path(f).replace_extension(".xml"))) {
                 fail(f, "golden without its case");
                 continue;
             }
@@ -149,10 +174,56 @@ int main(int argc, char** argv) {
                 }
                 ++agreements;
             }
+            // compile: the same findings as lint, and an output exactly when lint finds no error.
+            const std::string stem = group + "." + f.stem().string();
+            const fs::path binary = temp / (stem + ".hsfa");
+            const auto compile = [&](const fs::path& output) {
+                return run("cd " + quote(f.parent_path().string()) + " && " + quote(hsfanim) +
+                           " compile --no-source --color=never" + args + " " + quote(f.filename().string()) +
+                           " -o " + quote(output.string()));
+            };
+            auto [compile_out, cstatus] = compile(binary);
+            compile_out += "exit: " + std::to_string(cstatus) + "\n";
+            if (compile_out != out) {
+                fail(f, "compile does not print what lint prints.\n--- lint\n" + out + "--- compile\n" +
+                            compile_out);
+            }
+            if (!valid && fs::exists(binary)) fail(f, "compile of an invalid case wrote " + binary.string());
+            std::string dumped;
+            if (valid && status == 0) {
+                ++compiled;
+                const fs::path again = temp / (stem + ".again.hsfa");
+                (void)compile(again);
+                if (!fs::exists(binary) || !fs::exists(again)) {
+                    fail(f, "compile wrote no output");
+                } else if (read_file(binary) != read_file(again)) {
+                    fail(f, "compiling twice gave different bytes");
+                }
+                auto [dout, dstatus] = run(quote(hsfanim) + " dump " + quote(binary.string()));
+                if (dstatus != 0) fail(f, "dump of the compiled file failed:\n" + dout);
+                dumped = dout;
+                if (!flatc.empty() && fs::exists(binary)) {
+                    const fs::path json_dir = temp / (stem + ".flatc");
+                    fs::create_directories(json_dir);
+                    auto [fout, fstatus] =
+                        run(quote(flatc) + " --json --strict-json --defaults-json --raw-binary -o " +
+                            quote(json_dir.string()) + " " + quote(fbs) + " -- " + quote(binary.string()));
+                    if (fstatus != 0 || !fs::exists(json_dir / (stem + ".json"))) {
+                        fail(f, "flatc --json cannot decode the compiled file:\n" + fout);
+                    }
+                    ++decoded;
+                }
+            }
+
             const fs::path golden = fs::path(f).replace_extension(".diag");
+            const fs::path json_golden = fs::path(f).replace_extension(".json");
             if (update) {
                 if (!fs::exists(golden) || read_file(golden) != out) {
                     std::ofstream(golden, std::ios::binary) << out;
+                    ++updated;
+                }
+                if (!dumped.empty() && (!fs::exists(json_golden) || read_file(json_golden) != dumped)) {
+                    std::ofstream(json_golden, std::ios::binary) << dumped;
                     ++updated;
                 }
                 continue;
@@ -163,8 +234,18 @@ int main(int argc, char** argv) {
             }
             const std::string expected = read_file(golden);
             if (expected != out) fail(f, "output differs from the golden.\n--- expected\n" + expected + "--- got\n" + out);
+            if (valid) {
+                if (!fs::exists(json_golden)) {
+                    fail(f, "no " + json_golden.filename().string() +
+                                " golden (run the update-goldens target)");
+                } else if (const std::string e = read_file(json_golden); e != dumped) {
+                    fail(f, "dump differs from the golden.\n--- expected\n" + e + "--- got\n" + dumped);
+                }
+            }
         }
     }
+    std::error_code ec;
+    fs::remove_all(temp, ec);
 
     // Every code has a case, unless exempt (codes no file can trigger).
     std::set<std::string> exempt;
@@ -181,8 +262,9 @@ int main(int argc, char** argv) {
     }
     if (status != 0) fail(corpus, "hsfanim explain --list failed");
 
-    std::cout << cases << " cases, " << failures << " failures";
+    std::cout << cases << " cases, " << failures << " failures, " << compiled << " compiled and dumped";
     if (!xmllint.empty()) std::cout << ", " << agreements << " XSD verdicts compared with xmllint";
+    if (!flatc.empty()) std::cout << ", " << decoded << " decoded by flatc";
     if (update) std::cout << ", " << updated << " goldens written";
     std::cout << '\n';
     return failures == 0 ? 0 : 1;

@@ -46,6 +46,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hsfanim/check/interpolator_traits.h"
 #include "rules.h"
 
 namespace hsfanim::check {
@@ -57,45 +58,6 @@ using model::Modifiers;
 using model::ModKind;
 
 // ---- modifier applicability (K3) --------------------------------------------------------
-
-using ModSet = std::uint32_t;
-
-constexpr ModSet bit(ModKind k) { return ModSet{1} << static_cast<unsigned>(k); }
-
-constexpr ModSet kL = bit(ModKind::linear), kT = bit(ModKind::tcb), kB = bit(ModKind::hermite),
-                 kD = bit(ModKind::discrete), kF = bit(ModKind::follow),
-                 kFl = bit(ModKind::follow_linear), kEa = bit(ModKind::ease),
-                 kHold = bit(ModKind::hold), kEs = bit(ModKind::spins), kR = bit(ModKind::relative),
-                 kV = bit(ModKind::axis), kC = bit(ModKind::constant);
-
-constexpr ModSet kTimelineMods = kL | kT | kB | kD | kEa;
-
-// Modifiers a key of `kind` understands; a Modifiers attribute understands the
-// same except '*', plus the axis on AxisRot (see the top of this file).
-ModSet key_modifiers(InterpKind kind) {
-    switch (kind) {
-        case InterpKind::pos: return kL | kT | kB | kD | kF | kFl | kEa | kHold;
-        case InterpKind::trail: return kL | kT | kB | kD | kEa | kHold;
-        case InterpKind::quat_rot: return kL | kB | kD | kEs | kHold | kR | kEa;
-        case InterpKind::axis_rot: return kL | kT | kB | kD | kEa;
-        case InterpKind::scale:
-        case InterpKind::color: return kL | kT | kB | kD | kEa | kC;
-        case InterpKind::vertex_morph:
-        case InterpKind::color_morph: return kL | kD;
-        case InterpKind::matrix:
-        case InterpKind::seg_switch:
-        case InterpKind::att_switch:
-        case InterpKind::seg_move:
-        case InterpKind::instance_create: return kD;
-    }
-    return 0;
-}
-
-ModSet default_modifiers(InterpKind kind) {
-    ModSet s = key_modifiers(kind) & ~kHold;
-    if (kind == InterpKind::axis_rot) s |= kV;
-    return s;
-}
 
 const char* canonical_name(ModKind k) {
     switch (k) {
@@ -146,38 +108,12 @@ void check_modifiers(const Context& ctx, const Modifiers& m, ModSet accepted,
                      const std::string& what, const std::string& path) {
     for (std::uint8_t i = 0; i < m.token_count; ++i) {
         const Modifiers::Token& token = m.tokens[i];
-        if ((accepted & bit(token.kind)) != 0) continue;
+        if ((accepted & mod_bit(token.kind)) != 0) continue;
         ctx.report(Code::MODIFIER_NOT_APPLICABLE, token.at, {written_name(ctx, token), what}, path);
     }
 }
 
 // ---- arity (K1) -------------------------------------------------------------------------
-
-struct Arity {
-    std::uint16_t count;
-    const char* expected;
-    bool hold_may_be_empty;  // a '*' key may have no numbers
-};
-
-// A count of 0 marks the interpolators whose keys are strings.
-Arity arity(InterpKind kind) {
-    switch (kind) {
-        case InterpKind::pos:
-        case InterpKind::trail: return {3, "3 (x y z)", true};
-        case InterpKind::scale: return {3, "3 (sx sy sz)", false};
-        case InterpKind::color: return {3, "3 (r g b)", false};
-        case InterpKind::quat_rot: return {4, "4 (x y z w)", true};
-        case InterpKind::axis_rot: return {1, "1 angle in degrees", false};
-        case InterpKind::matrix: return {16, "16", false};
-        case InterpKind::seg_switch:
-        case InterpKind::att_switch:
-        case InterpKind::seg_move:
-        case InterpKind::instance_create:
-        case InterpKind::vertex_morph:
-        case InterpKind::color_morph: break;
-    }
-    return {0, "", false};
-}
 
 // The item as written, on one line and of bounded length, for messages.
 std::string item_text(const Context& ctx, const model::Key& key) {
@@ -202,8 +138,8 @@ std::string item_text(const Context& ctx, const model::Key& key) {
 
 // True when the key has the numbers K2 can judge.
 bool check_arity(const Context& ctx, const model::Interpolator& ip, const model::Key& key) {
-    const Arity a = arity(ip.kind);
-    if (a.count == 0) {
+    const InterpolatorTraits& a = traits(ip.kind);
+    if (a.numbers == 0) {
         if (!key.has_text || key.count != 0) {
             ctx.report(Code::KEY_STRING_EXPECTED, key.at,
                        {interpolator_label(ip), item_text(ctx, key)}, ip.path);
@@ -212,7 +148,7 @@ bool check_arity(const Context& ctx, const model::Interpolator& ip, const model:
     }
     const bool hold = key.modifiers.hold;
     if (a.hold_may_be_empty && hold && key.count == 0 && !key.has_text) return false;
-    if (key.count == a.count && !key.has_text) return true;
+    if (key.count == a.numbers && !key.has_text) return true;
     std::string noun = key.count == 1 ? "number" : "numbers";
     if (key.has_text) noun += " and a string";
     std::string expected = a.expected;
@@ -285,9 +221,9 @@ bool is_zero(const model::Vec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0;
 void check_interpolator(const Context& ctx, const model::Interpolator& ip) {
     const std::string element = model::element_name(ip.kind);
     const std::string key_what = article(element) + element + " key";
-    const ModSet key_mods = key_modifiers(ip.kind);
+    const ModSet key_mods = traits(ip.kind).key_modifiers;
 
-    check_modifiers(ctx, ip.modifiers, default_modifiers(ip.kind),
+    check_modifiers(ctx, ip.modifiers, traits(ip.kind).default_modifiers,
                     std::string("the Modifiers of ") + article(element) + element,
                     ip.path + "/@Modifiers");
     if (ip.kind == InterpKind::axis_rot && ip.modifiers.axis && is_zero(*ip.modifiers.axis)) {
@@ -311,10 +247,10 @@ void check_interpolator(const Context& ctx, const model::Interpolator& ip) {
 }
 
 void check_timeline(const Context& ctx, const model::Timeline& t) {
-    check_modifiers(ctx, t.modifiers, kTimelineMods, "the Modifiers of a Timeline",
+    check_modifiers(ctx, t.modifiers, kTimelineModifiers, "the Modifiers of a Timeline",
                     t.path + "/@Modifiers");
     for (const model::TimelineEntry& e : t.entries) {
-        check_modifiers(ctx, e.modifiers, kTimelineMods, "a Timeline entry", t.path);
+        check_modifiers(ctx, e.modifiers, kTimelineModifiers, "a Timeline entry", t.path);
     }
 }
 

@@ -1,0 +1,85 @@
+#include "front_end.h"
+
+#include <unistd.h>
+
+#include <iostream>
+
+#include "commands.h"
+#include "parallel.h"
+
+namespace hsfanim::tool {
+
+std::vector<OptionSpec> front_end_option_specs(const char* jobs_help) {
+    return {
+        {"jobs", 'j', true, "N", jobs_help},
+        {"hoops", 0, false, "", "also warn where HOOPS would play the file differently"},
+        {"max-file-size", 0, true, "BYTES", "refuse inputs larger than BYTES (default 268435456)"},
+        {"schema", 0, true, "FILE", "validate against FILE instead of the embedded XSD"},
+        {"quiet", 'q', false, "", "print nothing; only the exit status tells"},
+    };
+}
+
+std::optional<int> start_front_end(const char* command, const Options& o, const ReportOptions& report,
+                                   FrontEnd& out) {
+    out.jobs = default_jobs();
+    if (auto j = o.value("jobs")) {
+        const auto n = parse_count(*j);
+        if (!n || *n == 0 || *n > 256) return usage_error(command, "--jobs needs a number from 1 to 256");
+        out.jobs = static_cast<unsigned>(*n);
+    }
+    if (auto m = o.value("max-file-size")) {
+        const auto n = parse_count(*m);
+        if (!n) return usage_error(command, "--max-file-size needs a number of bytes");
+        out.load.max_file_size = *n;
+    }
+    out.check.hoops = o.has("hoops");
+    out.quiet = o.has("quiet");
+
+    std::vector<FileResult> failed;
+    if (auto schema = o.value("schema")) {
+        FileResult r(*schema, report.sink);
+        model::LoadOptions raw;
+        raw.validate_schema = false;  // the schema file itself is read, not validated
+        auto doc = model::load_file(*schema, raw, r.sink, &r.io_error);
+        if (r.io_error) {
+            failed.push_back(std::move(r));
+            print_report(std::cerr, failed, report);
+            return exit_io;
+        }
+        out.load.schema_override = std::string(doc ? doc->source->text() : std::string_view());
+    }
+    FileResult init("hsfanim", report.sink);
+    if (!model::initialize(out.load, init.sink)) {
+        failed.push_back(std::move(init));
+        print_report(std::cerr, failed, report);
+        return exit_internal;
+    }
+    return std::nullopt;
+}
+
+std::optional<model::Document> lint_file(const std::string& path, const FrontEnd& front, FileResult& r) {
+    try {
+        auto doc = model::load_file(path, front.load, r.sink, &r.io_error);
+        if (doc) (void)check::check(*doc, front.check, r.sink);
+        return doc;
+    } catch (const std::exception& e) {
+        r.sink.report(diag::Code::INTERNAL_ERROR, {}, {e.what()});
+        return std::nullopt;
+    }
+}
+
+Progress::Progress(std::size_t total, const char* verb, bool quiet)
+    : total_(total), verb_(verb), on_(total > 20 && !quiet && isatty(STDERR_FILENO) != 0) {}
+
+Progress::~Progress() {
+    if (on_) std::cerr << "\r\033[K" << std::flush;
+}
+
+void Progress::tick() {
+    const std::size_t n = ++done_;
+    if (on_ && (n % 16 == 0 || n == total_)) {
+        std::cerr << "\r[" << n << "/" << total_ << "] " << verb_ << std::flush;
+    }
+}
+
+}  // namespace hsfanim::tool

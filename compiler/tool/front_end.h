@@ -1,0 +1,63 @@
+// The front end every command that reads animation XML shares with lint:
+// its options (--jobs, --hoops, --max-file-size, --schema, --quiet), the
+// one-time schema set-up, checking one file, and the progress line. A file
+// compiles or plays exactly when lint finds no error in it, because all of
+// them go through here.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hsfanim/check/check.h"
+#include "hsfanim/model/document.h"
+#include "hsfanim/model/load.h"
+#include "options.h"
+#include "report.h"
+
+namespace hsfanim::tool {
+
+struct FrontEnd {
+    unsigned jobs = 1;
+    model::LoadOptions load;
+    check::CheckOptions check;
+    bool quiet = false;
+};
+
+/// The front-end options; `jobs_help` is --jobs's help text (a literal).
+[[nodiscard]] std::vector<OptionSpec> front_end_option_specs(const char* jobs_help);
+
+/// Reads the front-end options, reads --schema, and compiles the schema once
+/// on this thread (before any worker starts: libxml2 2.9.14 initialises its
+/// schema types racily). Returns an exit status when the command must stop:
+/// 2 on a usage error, 3 when --schema cannot be read, 4 when the schema does
+/// not compile (diagnostics are printed to stderr).
+[[nodiscard]] std::optional<int> start_front_end(const char* command, const Options& options,
+                                                 const ReportOptions& report, FrontEnd& out);
+
+/// Loads and checks one file, reporting into `result`; returns the document
+/// when it could be read and was well-formed (it may still have errors).
+/// Never throws: an exception becomes INTERNAL_ERROR.
+[[nodiscard]] std::optional<model::Document> lint_file(const std::string& path, const FrontEnd& front,
+                                                       FileResult& result);
+
+/// "[n/total] VERBing" on stderr, when stderr is a terminal and there are more
+/// than 20 files; thread-safe.
+class Progress {
+public:
+    Progress(std::size_t total, const char* verb, bool quiet);
+    ~Progress();
+    Progress(const Progress&) = delete;
+    Progress& operator=(const Progress&) = delete;
+    void tick();
+
+private:
+    std::size_t total_;
+    const char* verb_;
+    bool on_;
+    std::atomic<std::size_t> done_{0};
+};
+
+}  // namespace hsfanim::tool
