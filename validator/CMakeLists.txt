@@ -28,6 +28,7 @@ add_library(hsfanim_check STATIC
   src/check/check.cpp
   src/check/resolve.cpp
   src/check/interpolator_traits.cpp
+  src/check/sensor_vocabulary.cpp
   src/check/target.cpp
   src/check/suggest.cpp
   src/check/rules_structure.cpp

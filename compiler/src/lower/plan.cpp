@@ -10,6 +10,8 @@
 //   4. the sensors, adding the targets their conditions and actions name.
 #include "plan.h"
 
+#include "hsfanim/check/sensor_vocabulary.h"
+
 #include <array>
 #include <limits>
 #include <map>
@@ -69,32 +71,17 @@ std::optional<std::uint32_t> count_value(std::int64_t v, model::Offset at, const
 
 // ---- sensors ----------------------------------------------------------------------------------
 
-// DECISIONS §5.8, with the accepted aliases read as what they mean.
-constexpr std::array<std::pair<std::string_view, fb::Event>, 10> kEvents = {{
-    {"ONLCLICK", fb::Event::OnLClick},
-    {"ONMOUSEENTER", fb::Event::OnMouseEnter},
-    {"ONMOUSELEAVE", fb::Event::OnMouseLeave},
-    {"ONANIMFINISHED", fb::Event::OnAnimFinished},
-    {"ONANIMRUNNING", fb::Event::OnAnimRunning},
-    {"ONSENSORACTIVATED", fb::Event::OnSensorActivated},
-    {"ONSENSORACTIVE", fb::Event::OnSensorActive},
-    {"ONSENSORACTION", fb::Event::OnSensorAction},
-    {"ONCLICK", fb::Event::OnLClick},
-    {"ONANINIMRUNNING", fb::Event::OnAnimRunning},
-}};
-
-// DECISIONS §5.7.
-constexpr std::array<std::pair<std::string_view, fb::ActionType>, 9> kActions = {{
-    {"ACTIVATE", fb::ActionType::Activate},
-    {"DEACTIVATE", fb::ActionType::Deactivate},
-    {"RESET", fb::ActionType::Reset},
-    {"RESTART", fb::ActionType::Restart},
-    {"CONTINUE", fb::ActionType::Continue},
-    {"INFOTEXT", fb::ActionType::InfoText},
-    {"LOADFILE", fb::ActionType::LoadFile},
-    {"LOADURL", fb::ActionType::LoadUrl},
-    {"DOACTION", fb::ActionType::DoAction},
-}};
+// check::events() and check::actions() list events and action types in the
+// order of the schema's enums; these map their positions.
+constexpr std::array<fb::Event, 8> kEventOf = {
+    fb::Event::OnLClick,       fb::Event::OnMouseEnter,      fb::Event::OnMouseLeave,   fb::Event::OnAnimFinished,
+    fb::Event::OnAnimRunning,  fb::Event::OnSensorActivated, fb::Event::OnSensorActive, fb::Event::OnSensorAction,
+};
+constexpr std::array<fb::ActionType, 9> kActionOf = {
+    fb::ActionType::Activate, fb::ActionType::Deactivate, fb::ActionType::Reset,
+    fb::ActionType::Restart,  fb::ActionType::Continue,   fb::ActionType::InfoText,
+    fb::ActionType::LoadFile, fb::ActionType::LoadUrl,    fb::ActionType::DoAction,
+};
 
 class Planner {
 public:
@@ -283,13 +270,10 @@ private:
                 p.delay = *d;
             }
             for (const model::Condition& c : s.conditions) {
-                std::optional<fb::Event> event;
-                for (const auto& [name, e] : kEvents) {
-                    if (name == c.event.text) event = e;
-                }
-                if (!event) continue;  // EVENT_UNKNOWN: players drop the condition
+                const check::EventInfo* event = check::find_event(c.event.text);
+                if (event == nullptr) continue;  // EVENT_UNKNOWN: players drop the condition
                 PlanCondition pc;
-                pc.event = *event;
+                pc.event = kEventOf[static_cast<std::size_t>(event - check::events().data())];
                 pc.target = reference(c.target.text);
                 pc.value = c.value.text;
                 pc.invert = c.invert.value_or(0) != 0;
@@ -304,12 +288,9 @@ private:
                     pa.type_name = type;
                     pa.target_text = a.target.text;
                 } else {
-                    std::optional<fb::ActionType> known;
-                    for (const auto& [name, t] : kActions) {
-                        if (name == type) known = t;
-                    }
-                    if (!known) continue;  // unknown types are disregarded (DECISIONS §5.7)
-                    pa.type = *known;
+                    const check::ActionInfo* known = check::find_action(type);
+                    if (known == nullptr) continue;  // unknown types are disregarded (DECISIONS §5.7)
+                    pa.type = kActionOf[static_cast<std::size_t>(known - check::actions().data())];
                 }
                 pa.target = reference(a.target.text);
                 pa.value = a.value.text;

@@ -28,11 +28,13 @@
 #include <array>
 #include <cctype>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "hsfanim/model/item_parser.h"
+#include "hsfanim/check/sensor_vocabulary.h"
 #include "rules.h"
 #include "suggest.h"
 
@@ -41,8 +43,7 @@ namespace {
 
 using diag::Code;
 
-// The kinds of target an event or action type needs.
-enum class Need : std::uint8_t { object, anim, ssr, anim_or_ssr, object_or_none, none };
+using Need = TargetNeed;
 
 std::string_view describe(Need n) {
     switch (n) {
@@ -70,51 +71,6 @@ bool satisfies(TargetType t, Need n) {
 
 bool needs_target(Need n) { return n != Need::object_or_none && n != Need::none; }
 
-struct EventInfo {
-    std::string_view name;
-    bool edge;  // happens at an instant (else: a state, a "level")
-    Need need;
-};
-
-// DECISIONS §5.8, hoops-mvo-reference.md §8.2.
-constexpr std::array<EventInfo, 8> kEvents = {{
-    {"ONLCLICK", true, Need::object},
-    {"ONMOUSEENTER", true, Need::object},
-    {"ONMOUSELEAVE", true, Need::object},
-    {"ONANIMFINISHED", true, Need::anim},
-    {"ONANIMRUNNING", false, Need::anim},
-    {"ONSENSORACTIVATED", true, Need::ssr},
-    {"ONSENSORACTIVE", false, Need::ssr},
-    {"ONSENSORACTION", true, Need::none},
-}};
-
-struct Alias {
-    std::string_view alias, canonical;
-};
-constexpr std::array<Alias, 2> kAliases = {{
-    {"ONCLICK", "ONLCLICK"},
-    {"ONANINIMRUNNING", "ONANIMRUNNING"},  // what HOOPS writes, and cannot read back
-}};
-
-struct ActionInfo {
-    std::string_view name;
-    Need need;
-    bool delay_value;  // Value is a delay in ticks
-};
-
-// DECISIONS §5.7, hoops-mvo-reference.md §8.3.
-constexpr std::array<ActionInfo, 9> kActions = {{
-    {"ACTIVATE", Need::anim_or_ssr, true},
-    {"DEACTIVATE", Need::anim_or_ssr, false},
-    {"RESET", Need::anim, false},
-    {"RESTART", Need::anim, false},
-    {"CONTINUE", Need::anim, true},
-    {"INFOTEXT", Need::object_or_none, false},
-    {"LOADFILE", Need::none, false},
-    {"LOADURL", Need::none, false},
-    {"DOACTION", Need::none, false},
-}};
-
 std::string_view trim(std::string_view s) {
     const auto ws = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
     while (!s.empty() && ws(s.front())) s.remove_prefix(1);
@@ -135,21 +91,14 @@ bool iequal(std::string_view a, std::string_view b) {
 
 // did_you_mean(), preferring a candidate that differs only in case: the edit
 // distance alone finds "onlclick" too far from "ONLCLICK".
-template <std::size_t N, class T>
-std::string suggestion(std::string_view name, const std::array<T, N>& known) {
+template <class T>
+std::string suggestion(std::string_view name, std::span<const T> known) {
     std::vector<std::string> names;
     for (const T& k : known) {
         if (iequal(name, k.name)) return "; did you mean '" + std::string(k.name) + "'?";
         names.emplace_back(k.name);
     }
     return did_you_mean(name, names);
-}
-
-const EventInfo* find_event(std::string_view name) {
-    for (const EventInfo& e : kEvents) {
-        if (e.name == name) return &e;
-    }
-    return nullptr;
 }
 
 std::string sensor_label(const Context& ctx, const model::Sensor& s) {
@@ -186,19 +135,12 @@ bool check_kind(const Context& ctx, std::string_view what, Need need,
 const EventInfo* check_condition(const Context& ctx, const model::Condition& c) {
     const std::string& written = c.event.text;
     const std::string path = c.path + "/@Event";
-    const EventInfo* event = find_event(written);
-    if (event == nullptr) {
-        for (const Alias& a : kAliases) {
-            if (a.alias == written) {
-                ctx.report(Code::EVENT_ALIAS, c.event.value_at, {written, std::string(a.canonical)},
-                           path);
-                event = find_event(a.canonical);
-            }
-        }
-    }
+    bool alias = false;
+    const EventInfo* event = find_event(written, &alias);
+    if (alias) ctx.report(Code::EVENT_ALIAS, c.event.value_at, {written, std::string(event->name)}, path);
     if (event == nullptr) {
         ctx.report(Code::EVENT_UNKNOWN, where(c.event, c),
-                   {written, written.empty() ? std::string() : suggestion(written, kEvents)}, path);
+                   {written, written.empty() ? std::string() : suggestion(written, events())}, path);
     }
     if (event != nullptr && event->edge && c.invert.value_or(0) != 0) {
         ctx.report(Code::INVERT_ON_EDGE, c.invert.value_at, {written}, c.path + "/@Invert");
@@ -217,13 +159,10 @@ const EventInfo* check_condition(const Context& ctx, const model::Condition& c) 
 void check_action(const Context& ctx, const model::Action& a) {
     const std::string& type = a.type.text;
     if (!type.empty() && type.front() == '$') return;  // user-defined: the host's business
-    const ActionInfo* info = nullptr;
-    for (const ActionInfo& k : kActions) {
-        if (k.name == type) info = &k;
-    }
+    const ActionInfo* info = find_action(type);
     if (info == nullptr) {
         ctx.report(Code::ACTION_UNKNOWN, where(a.type, a),
-                   {type, type.empty() ? std::string() : suggestion(type, kActions)},
+                   {type, type.empty() ? std::string() : suggestion(type, actions())},
                    a.path + "/@Type");
         return;
     }
