@@ -25,9 +25,10 @@ add_executable(hsfanim
   tool/explain.cpp
   tool/atomic_file.cpp
   tool/compile.cpp
-  tool/dump.cpp)
+  tool/dump.cpp
+  tool/play.cpp)
 target_include_directories(hsfanim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(hsfanim PRIVATE hsfanim::check hsfanim::lower hsfanim::schema_fbs
+target_link_libraries(hsfanim PRIVATE hsfanim::check hsfanim::lower hsfanim::rt hsfanim::schema_fbs
                                       nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 hsfanim_warnings(hsfanim)
 

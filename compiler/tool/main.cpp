@@ -17,6 +17,7 @@ constexpr const char* kHelp =
     "  lint      check animation files and report problems\n"
     "  compile   check animation files and compile them to .hsfa binaries\n"
     "  dump      print a compiled .hsfa file as JSON\n"
+    "  play      play an animation and print its state per tick\n"
     "  explain   tell what a diagnostic code means\n"
     "\n"
     "'hsfanim COMMAND --help' describes a command; 'man hsfanim' the whole tool.\n"
@@ -37,6 +38,7 @@ constexpr Command kCommands[] = {
     {"lint", hsfanim::tool::run_lint},
     {"compile", hsfanim::tool::run_compile},
     {"dump", hsfanim::tool::run_dump},
+    {"play", hsfanim::tool::run_play},
     {"explain", hsfanim::tool::run_explain},
 };
 

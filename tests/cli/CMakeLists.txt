@@ -105,3 +105,23 @@ hsfanim_cli_test(dump_invalid_xml EXIT 1 MATCH "TICK_NOT_INCREASING" ARGS dump d
 hsfanim_cli_test(dump_garbage EXIT 1 MATCH "not_hsfa.bin: not an .hsfa file \\(its identifier is" ARGS dump data/not_hsfa.bin)
 hsfanim_cli_test(dump_corrupt EXIT 1 MATCH "corrupt.hsfa: not a valid .hsfa file \\(the FlatBuffers verifier rejects it\\)" ARGS dump data/corrupt.hsfa)
 hsfanim_cli_test(dump_short EXIT 1 MATCH "not an .hsfa file \\(0 bytes\\)" ARGS dump --max-file-size 1000000 /dev/null)
+
+# hsfanim play (runtime-min): JSON lines per tick, the table, refusals.
+set(corpus ${PROJECT_SOURCE_DIR}/corpus/valid)
+hsfanim_cli_test(play_help EXIT 0 MATCH "Usage: hsfanim play.*--events FILE" ARGS play --help)
+hsfanim_cli_test(play_no_input EXIT 2 MATCH "needs exactly one input file" ARGS play)
+hsfanim_cli_test(play_bad_format EXIT 2 MATCH "unknown format 'yaml'" ARGS play --format=yaml data/ok.xml)
+hsfanim_cli_test(play_bad_tick EXIT 2 MATCH "--at needs ticks" ARGS play --at 1,x data/ok.xml)
+hsfanim_cli_test(play_xml EXIT 0
+  MATCH "^\\{\"tick\": 0, \"seconds\": 0, \"targets\": \\{\"SPATH:MODEL/wheel\": \\{\"translation\": \\[0, 0, 0\\], \"rotation\": \\[0, 0, 0, 1\\].*\n\\{\"tick\": 5, \"seconds\": 0.5, .*\"rotation\": \\[0, 1, 0, 0\\]"
+  ARGS play data/ok.xml --at 0,5)
+hsfanim_cli_test(play_range EXIT 0 MATCH "\"tick\": 2,.*\"tick\": 4,.*\"tick\": 6," NOMATCH "\"tick\": 3," ARGS play data/ok.xml --from 2 --to 6 --step 2)
+hsfanim_cli_test(play_table EXIT 0 MATCH "tick 5 \\(0.5 s\\)\n  SPATH:MODEL/wheel  t=\\[0,0,0\\]" ARGS play --format=table --at 5 data/ok.xml)
+hsfanim_cli_test(play_events EXIT 0 MATCH "\"open_lid\": \\{\"running\": true, \"finished\": false, \"position\": 2\\}"
+  ARGS play ${corpus}/sensors/click.xml --events ${corpus}/sensors/click.events --at 7)
+hsfanim_cli_test(play_no_events_no_click EXIT 0 MATCH "\"open_lid\": \\{\"running\": false, \"finished\": false, \"position\": 0\\}"
+  ARGS play ${corpus}/sensors/click.xml --at 7)
+hsfanim_cli_test(play_invalid_xml EXIT 1 MATCH "TICK_NOT_INCREASING" ARGS play data/bad_ticks.xml)
+hsfanim_cli_test(play_garbage EXIT 1 MATCH "not_hsfa.bin: not an .hsfa file: its identifier is not 'HSFA' \\[bad_identifier\\]" ARGS play data/not_hsfa.bin)
+hsfanim_cli_test(play_corrupt EXIT 1 MATCH "corrupt.hsfa: .*\\[malformed\\]" ARGS play data/corrupt.hsfa)
+hsfanim_cli_test(play_missing EXIT 3 MATCH "cannot read 'missing.hsfa'" ARGS play missing.hsfa)

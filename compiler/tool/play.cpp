@@ -1,0 +1,449 @@
+// hsfanim play: plays a compiled animation (or an .xml compiled in memory)
+// with runtime-min, exactly as a host would, and prints its state per tick.
+//
+// Output (JSON lines): one object per sampled tick,
+//   {"tick": T, "seconds": S, "targets": {PATH: {...}, ...},
+//    "animations": {NAME: {...}, ...}, "actions": [...]}
+// targets keyed by their resolved path (Program::target_path), in target order.
+// Numbers: every float is rounded to 6 decimals, then printed in the
+// shortest form that reads back as that double (so -0 and 1e-9 noise print as
+// 0, and goldens stay stable across compilers and optimisation levels).
+// Playback is simulated from tick 0 with the --events posted at their ticks,
+// so sensors and state are what a live viewer would show.
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "hsfanim/check/check.h"
+#include "hsfanim/check/resolve.h"
+#include "hsfanim/diag/render.h"
+#include "hsfanim/fb/hsfanim_generated.h"
+#include "hsfanim/lower/lower.h"
+#include "hsfanim/model/load.h"
+#include "hsfanim/rt/player.h"
+#include "hsfanim/rt/program.h"
+#include "options.h"
+#include "report.h"
+
+namespace hsfanim::tool {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+constexpr const char* kUsage =
+    "Usage: hsfanim play [OPTIONS] FILE.hsfa|FILE.xml|-\n"
+    "\n"
+    "Plays an animation with runtime-min from tick 0, as a viewer would, and\n"
+    "prints one JSON object per line per sampled tick: the state of every\n"
+    "target (translation, rotation x y z w, scale, visibility, colours, ...),\n"
+    "of every animation, and the actions handed to the host since the last line.\n"
+    "Floats are rounded to 6 decimals. An .xml file is checked and compiled in\n"
+    "memory first. Without --at or --from/--to, every tick from 0 to one past\n"
+    "the end is printed (at most 10000 lines).\n"
+    "\n"
+    "Options:\n";
+
+constexpr const char* kExit =
+    "\n"
+    "Exit status: 0 played, 1 not a valid .hsfa file (or the .xml has errors),\n"
+    "2 usage error, 3 a file could not be read, 4 internal error.\n";
+
+std::vector<OptionSpec> specs() {
+    return {
+        {"help", 'h', false, "", "show this help and exit"},
+        {"at", 0, true, "T1,T2,...", "print these ticks"},
+        {"from", 0, true, "A", "print ticks from A (default 0)"},
+        {"to", 0, true, "B", "... to B (default: one past the end)"},
+        {"step", 0, true, "S", "... every S ticks (default 1)"},
+        {"events", 0, true, "FILE", "post the events of FILE: [{\"tick\": T, \"event\": \"ONLCLICK\", \"target\": PATH}]"},
+        {"format", 0, true, "FORMAT", "json (default) or table"},
+        {"max-file-size", 0, true, "BYTES", "refuse inputs larger than BYTES (default 268435456)"},
+    };
+}
+
+std::optional<std::vector<std::uint8_t>> read_bytes(const std::string& path, std::size_t max, std::string& err) {
+    std::ifstream file;
+    std::istream* in = &std::cin;
+    if (path != "-") {
+        file.open(path, std::ios::binary);
+        if (!file) {
+            err = std::strerror(errno);
+            return std::nullopt;
+        }
+        in = &file;
+    }
+    std::vector<std::uint8_t> out;
+    std::array<char, 65536> chunk{};
+    while (*in) {
+        in->read(chunk.data(), chunk.size());
+        const auto n = static_cast<std::size_t>(in->gcount());
+        if (out.size() + n > max) {
+            err = "larger than the limit of " + std::to_string(max) + " bytes";
+            return std::nullopt;
+        }
+        out.insert(out.end(), chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(n));
+    }
+    if (in->bad()) {
+        err = "read error";
+        return std::nullopt;
+    }
+    return out;
+}
+
+// An .xml input: lint's pipeline with default options, then lowering (as compile and dump).
+std::optional<std::vector<std::uint8_t>> compile_xml(const std::string& file, std::vector<std::uint8_t>&& bytes,
+                                                     int& status) {
+    ReportOptions report;
+    std::vector<FileResult> results;
+    results.emplace_back(file, report.sink);
+    FileResult& r = results.back();
+    std::optional<std::vector<std::uint8_t>> out;
+    const model::LoadOptions load;
+    if (model::initialize(load, r.sink)) {
+        const std::string text(bytes.begin(), bytes.end());
+        if (auto doc = model::load(text, file == "-" ? "<stdin>" : file, load, r.sink)) {
+            (void)check::check(*doc, check::CheckOptions{}, r.sink);
+            if (!r.sink.has_errors()) out = lower::lower(*doc, check::resolve(*doc), lower::LowerOptions{}, r.sink);
+        }
+    }
+    r.sink.finish();
+    status = exit_status(results);
+    if (!out) {
+        print_report(std::cerr, results, report);
+        if (status == exit_ok) status = exit_input;
+    }
+    return out;
+}
+
+double rounded(double v) {
+    if (!std::isfinite(v)) return 0;
+    const double r = std::round(v * 1e6) / 1e6;
+    return r == 0 ? 0.0 : r;  // no -0
+}
+
+json num(double v) {
+    const double r = rounded(v);
+    if (r == std::floor(r) && std::fabs(r) < 1e15) return static_cast<std::int64_t>(r);
+    return r;
+}
+
+json vec(rt::Vec3 v) { return json::array({num(v.x), num(v.y), num(v.z)}); }
+
+json str(const rt::Program& p, std::uint32_t i) {
+    if (i == rt::none) return nullptr;
+    return std::string(p.string(i));
+}
+
+// "a": 1 with ": " and ", " separators, on one line.
+void write(std::ostream& out, const json& j) {
+    if (j.is_object()) {
+        out << '{';
+        bool first = true;
+        for (const auto& [k, v] : j.items()) {
+            if (!first) out << ", ";
+            first = false;
+            out << json(k).dump() << ": ";
+            write(out, v);
+        }
+        out << '}';
+    } else if (j.is_array()) {
+        out << '[';
+        for (std::size_t i = 0; i < j.size(); ++i) {
+            if (i > 0) out << ", ";
+            write(out, j[i]);
+        }
+        out << ']';
+    } else {
+        out << j.dump(-1, ' ', false, json::error_handler_t::replace);
+    }
+}
+
+const char* component_name(std::uint8_t c) {
+    switch (static_cast<fb::ColorComponent>(c)) {
+        case fb::ColorComponent::Diffuse: return "diffuse";
+        case fb::ColorComponent::Specular: return "specular";
+        case fb::ColorComponent::Transmission: return "transmission";
+        case fb::ColorComponent::All: return "all";
+    }
+    return "?";
+}
+
+std::string path_of(const rt::Program& p, std::uint32_t t) {
+    std::array<char, 1024> buf{};
+    p.target_path(t, buf.data(), buf.size());
+    return buf.data();
+}
+
+json target_json(const rt::Program& p, const rt::Player& pl, std::uint32_t t) {
+    const rt::TargetState& s = pl.target(t);
+    json o;
+    o["translation"] = vec(s.translation);
+    o["rotation"] = json::array({num(s.rotation.x), num(s.rotation.y), num(s.rotation.z), num(s.rotation.w)});
+    o["scale"] = vec(s.scale);
+    o["visible"] = s.visible;
+    if (s.matrix_key) {
+        json m = json::array();
+        for (float f : s.matrix.m) m.push_back(num(f));
+        o["matrix"] = m;
+    }
+    json colors = json::array();
+    for (const rt::ColorState& c : pl.colors(s)) {
+        if (!c.set) continue;
+        json g = json::array();
+        if (const auto* gt = p.document().interpolators()->Get(c.interpolator)->geom_types()) {
+            for (flatbuffers::uoffset_t i = 0; i < gt->size(); ++i) g.push_back(gt->Get(i)->str());
+        }
+        colors.push_back(json{{"component", component_name(c.component)}, {"geom_types", g}, {"rgb", vec(c.rgb)}});
+    }
+    if (!colors.empty()) o["colors"] = colors;
+    if (s.attribute != rt::none) o["attribute"] = str(p, s.attribute);
+    if (s.segment != rt::none) o["segment"] = str(p, s.segment);
+    if (s.vertex_morph.from != rt::none) {
+        o["vertex_morph"] = json{{"from", str(p, s.vertex_morph.from)}, {"to", str(p, s.vertex_morph.to)},
+                                 {"weight", num(s.vertex_morph.weight)}};
+    }
+    if (s.color_morph.from != rt::none) {
+        o["color_morph"] = json{{"from", str(p, s.color_morph.from)}, {"to", str(p, s.color_morph.to)},
+                                {"weight", num(s.color_morph.weight)}};
+    }
+    json trails = json::array();
+    for (const rt::TrailState& tr : pl.trails(s)) {
+        json pts = json::array();
+        for (std::uint32_t i = 0; tr.first + i < tr.last; ++i) pts.push_back(vec(pl.trail_point(tr, i)));
+        trails.push_back(json{{"first_tick", tr.first}, {"points", pts}});
+    }
+    if (!trails.empty()) o["trails"] = trails;
+    return o;
+}
+
+struct Event {
+    double tick = 0;
+    rt::InputEvent event = rt::InputEvent::click;
+    std::uint32_t target = 0;
+};
+
+std::optional<std::string> read_events(const std::string& file, const rt::Program& p, std::vector<Event>& out) {
+    std::ifstream in(file);
+    if (!in) return "cannot read '" + file + "': " + std::strerror(errno);
+    const json j = json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.is_array()) return "'" + file + "' is not a JSON list of events";
+    for (const json& e : j) {
+        if (!e.is_object() || !e.contains("tick") || !e["tick"].is_number() || e["tick"].get<double>() < 0 ||
+            !e.contains("event") || !e["event"].is_string() || !e.contains("target") || !e["target"].is_string()) {
+            return "'" + file + "': each event needs \"tick\" (>= 0), \"event\" and \"target\"";
+        }
+        Event ev;
+        ev.tick = e["tick"].get<double>();
+        const std::string name = e["event"].get<std::string>();
+        if (name == "ONLCLICK" || name == "ONCLICK") {
+            ev.event = rt::InputEvent::click;
+        } else if (name == "ONMOUSEENTER") {
+            ev.event = rt::InputEvent::mouse_enter;
+        } else if (name == "ONMOUSELEAVE") {
+            ev.event = rt::InputEvent::mouse_leave;
+        } else {
+            return "'" + file + "': unknown event '" + name + "' (ONLCLICK, ONMOUSEENTER, ONMOUSELEAVE)";
+        }
+        const std::string target = e["target"].get<std::string>();
+        std::uint32_t t = 0;
+        for (; t < p.target_count(); ++t) {
+            const fb::Target* ft = p.document().targets()->Get(t);
+            if (path_of(p, t) == target || (ft->name() != nullptr && "TOB:" + ft->name()->str() == target)) break;
+        }
+        if (t == p.target_count()) return "'" + file + "': no target '" + target + "'";
+        ev.target = t;
+        out.push_back(ev);
+    }
+    std::stable_sort(out.begin(), out.end(), [](const Event& a, const Event& b) { return a.tick < b.tick; });
+    return std::nullopt;
+}
+
+std::optional<double> parse_tick(const std::string& s) {
+    double v = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v) || v < 0 || v > 2147483647.0) {
+        return std::nullopt;
+    }
+    return v;
+}
+
+// The tick after which nothing changes by itself: the end of the longest finite animation.
+double default_end(const rt::Program& p, const rt::Player& player) {
+    (void)player;
+    double end = 0;
+    const fb::Document& d = p.document();
+    for (std::uint32_t i = 0; i < p.animation_count(); ++i) {
+        const fb::Animation* a = d.animations()->Get(i);
+        double length = 0;
+        if (a->timeline() >= 0) {
+            const auto* ticks = d.timelines()->Get(static_cast<flatbuffers::uoffset_t>(a->timeline()))->ticks();
+            length = ticks->Get(ticks->size() - 1);
+            for (std::uint32_t k = 0; k < a->interpolator_count(); ++k) {
+                const fb::Interpolator* ip = d.interpolators()->Get(a->first_interpolator() + k);
+                if (ip->keys_per_tick() > 1 && ticks->size() > 1) {
+                    const double x = static_cast<double>(ip->key_count() - 1) / ip->keys_per_tick();
+                    const double n1 = ticks->size() - 1;
+                    length = std::max(length, ticks->Get(ticks->size() - 1) +
+                                                  (x - n1) * (static_cast<double>(ticks->Get(ticks->size() - 1)) -
+                                                              ticks->Get(ticks->size() - 2)));
+                }
+            }
+        }
+        const double cycles = a->loop() == 1 ? 2.0 : a->loop() == 0 ? 1.0 : a->loop();
+        end = std::max(end, static_cast<double>(d.delay()) + a->delay() + cycles * (a->rloop() ? 2 : 1) * length);
+    }
+    return std::min(end + 1, 9999.0);
+}
+
+}  // namespace
+
+int run_play(int argc, char** argv) {
+    Options o(specs(), argc, argv, 2);
+    if (!o.error().empty()) return usage_error("play", o.error());
+    if (o.has("help")) {
+        std::cout << kUsage << o.help() << kExit;
+        return exit_ok;
+    }
+    if (o.positional().size() != 1) return usage_error("play", "needs exactly one input file");
+    const std::string format = o.value("format").value_or("json");
+    if (format != "json" && format != "table") return usage_error("play", "unknown format '" + format + "' (json, table)");
+    std::size_t max = std::size_t{256} << 20;
+    if (auto m = o.value("max-file-size")) {
+        const auto n = parse_count(*m);
+        if (!n) return usage_error("play", "--max-file-size needs a number of bytes");
+        max = std::min<std::size_t>(*n, FLATBUFFERS_MAX_BUFFER_SIZE - 1);
+    }
+    std::vector<double> at;
+    for (const std::string& v : o.values("at")) {
+        const auto t = parse_tick(v);
+        if (!t) return usage_error("play", "--at needs ticks (numbers >= 0), not '" + v + "'");
+        at.push_back(*t);
+    }
+    std::optional<double> from, to, step;
+    for (auto [name, slot] : {std::pair{"from", &from}, std::pair{"to", &to}, std::pair{"step", &step}}) {
+        if (auto v = o.value(name)) {
+            *slot = parse_tick(*v);
+            if (!*slot) return usage_error("play", std::string("--") + name + " needs a tick (a number >= 0)");
+        }
+    }
+    if (step && *step <= 0) return usage_error("play", "--step must be above 0");
+
+    const std::string file = o.positional().front();
+    std::string err;
+    auto bytes = read_bytes(file, max, err);
+    if (!bytes) {
+        std::cerr << "hsfanim play: cannot read '" << diag::printable(file) << "': " << err << '\n';
+        return exit_io;
+    }
+    if (!(bytes->size() >= 8 && std::memcmp(bytes->data() + 4, "HSFA", 4) == 0)) {
+        std::size_t first = 0;
+        while (first < bytes->size() && std::isspace((*bytes)[first]) != 0) ++first;
+        if (file.ends_with(".xml") || (first < bytes->size() && (*bytes)[first] == '<')) {
+            int status = exit_ok;
+            auto compiled = compile_xml(file, std::move(*bytes), status);
+            if (!compiled) return status;
+            bytes = std::move(compiled);
+        }
+    }
+    rt::Error error;
+    auto program = rt::Program::open(bytes->data(), bytes->size(), &error);
+    if (!program) {
+        std::cerr << diag::printable(file) << ": " << error.message << " [" << rt::to_string(error.code) << "]\n";
+        return exit_input;
+    }
+    std::vector<Event> events;
+    if (auto e = o.value("events")) {
+        if (auto bad = read_events(*e, *program, events)) {
+            std::cerr << "hsfanim play: " << *bad << '\n';
+            return exit_io;
+        }
+    }
+    auto player = rt::Player::create(*program);
+    if (!player) return exit_internal;
+
+    std::vector<double> ticks = at;
+    if (at.empty() || from || to) {
+        const double a = from.value_or(0);
+        const double b = to.value_or(default_end(*program, *player));
+        const double s = step.value_or(1);
+        for (std::size_t i = 0; a + static_cast<double>(i) * s <= b && ticks.size() < 100000; ++i) {
+            ticks.push_back(a + static_cast<double>(i) * s);
+        }
+    }
+    std::stable_sort(ticks.begin(), ticks.end());
+
+    const double tps = program->ticks_per_second();
+    std::size_t next_event = 0;
+    std::ostringstream out;
+    for (const double t : ticks) {
+        while (next_event < events.size() && events[next_event].tick <= t) {
+            const Event& ev = events[next_event++];
+            player->advance_ticks(ev.tick - player->tick());
+            player->post(ev.event, ev.target);
+        }
+        player->advance_ticks(t - player->tick());
+        json line;
+        line["tick"] = num(t);
+        line["seconds"] = num(t / tps);
+        json targets = json::object();
+        for (std::uint32_t i = 0; i < program->target_count(); ++i) targets[path_of(*program, i)] = target_json(*program, *player, i);
+        line["targets"] = targets;
+        json anims = json::object();
+        for (std::uint32_t i = 0; i < program->animation_count(); ++i) {
+            const rt::AnimationState& a = player->animation(i);
+            std::string name(program->animation_name(i));
+            if (name.empty()) name = "#" + std::to_string(i);
+            json aj{{"running", a.running}, {"finished", a.finished}, {"position", num(a.position)}};
+            if (a.seg_switch != rt::none) aj["seg_switch"] = str(*program, a.seg_switch);
+            if (a.instance[0] != rt::none) {
+                aj["instance"] = json::array({str(*program, a.instance[0]), str(*program, a.instance[1]),
+                                              str(*program, a.instance[2])});
+            }
+            anims[name] = aj;
+        }
+        line["animations"] = anims;
+        json actions = json::array();
+        for (const rt::HostAction& h : player->actions()) {
+            json aj{{"type", h.type_name}, {"target", h.target != rt::none ? path_of(*program, h.target) : h.target_text},
+                    {"value", h.value}, {"tick", num(h.tick)}};
+            actions.push_back(aj);
+        }
+        player->clear_actions();
+        line["actions"] = actions;
+        if (format == "json") {
+            write(out, line);
+            out << '\n';
+        } else {
+            out << "tick " << line["tick"].dump() << " (" << line["seconds"].dump() << " s)\n";
+            for (const auto& [path, s] : line["targets"].items()) {
+                out << "  " << path << "  t=" << s["translation"].dump() << " r=" << s["rotation"].dump()
+                    << " s=" << s["scale"].dump() << (s["visible"].get<bool>() ? "" : " hidden") << '\n';
+            }
+            for (const auto& [name, a] : line["animations"].items()) {
+                out << "  ANIM:" << name << "  position " << a["position"].dump()
+                    << (a["running"].get<bool>() ? " running" : "") << (a["finished"].get<bool>() ? " finished" : "")
+                    << '\n';
+            }
+            for (const json& a : line["actions"]) {
+                out << "  action " << a["type"].get<std::string>() << " " << a["value"].get<std::string>() << '\n';
+            }
+        }
+    }
+    std::cout << out.str();
+    return exit_ok;
+}
+
+}  // namespace hsfanim::tool

@@ -1,0 +1,95 @@
+// runtime-min: a compiled animation (.hsfa, schema/hsfanim.fbs), opened and
+// verified.
+//
+// Contract:
+//   - Program::open never reads a byte it has not verified, on any input: it
+//     checks, in order, the size (12 bytes to 2 GiB - 1), the file identifier
+//     "HSFA", format_version (a newer major is refused, any minor of a known
+//     major accepted), flatbuffers::Verifier with explicit max_depth and
+//     max_tables limits, then every invariant of the schema's header comment
+//     (D1-E1: indices, counts, strides, increasing ticks, finite floats, enum
+//     ranges, the animation tree's shape). The first failure is returned as an
+//     Error (code and message); nothing is opened.
+//   - The bytes are not copied when `data` is 8-byte aligned: the caller's
+//     buffer must then outlive the Program and stay unchanged. A misaligned
+//     buffer is copied into aligned storage (the one allocation, here).
+//   - An opened Program is immutable; any number of Players (on any threads)
+//     may share it. Moving is allowed, copying is not.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string_view>
+
+namespace hsfanim::fb {
+struct Document;
+}
+
+namespace hsfanim::rt {
+
+/// The format version this runtime plays (major) and was written against (minor).
+inline constexpr std::uint16_t known_major = 1;
+inline constexpr std::uint16_t known_minor = 0;
+
+enum class ErrorCode : std::uint8_t {
+    ok = 0,
+    too_small,            // fewer bytes than a FlatBuffer can have
+    too_large,            // 2 GiB or more (the verifier cannot take it)
+    bad_identifier,       // not "HSFA" at offset 4
+    unsupported_version,  // format_version.major is not one this runtime knows
+    malformed,            // the FlatBuffers verifier refused the buffer
+    invariant,            // a semantic invariant of the schema is broken (message names it)
+    out_of_memory,        // the aligned copy could not be made
+};
+
+/// The name of a code, e.g. "bad_identifier".
+[[nodiscard]] const char* to_string(ErrorCode code);
+
+struct Error {
+    ErrorCode code = ErrorCode::ok;
+    char message[192] = {};  // NUL-terminated, English, one line
+};
+
+class Program {
+public:
+    /// Opens `size` bytes at `data` (see the contract above). On failure
+    /// returns nullopt and, when `error` is not null, fills it in.
+    [[nodiscard]] static std::optional<Program> open(const std::uint8_t* data, std::size_t size, Error* error);
+
+    Program(Program&&) noexcept = default;
+    Program& operator=(Program&&) noexcept = default;
+    Program(const Program&) = delete;
+    Program& operator=(const Program&) = delete;
+    ~Program() = default;
+
+    /// The verified document: every accessor of the generated header is safe
+    /// on it, and every index in it is in range (the schema's invariants).
+    [[nodiscard]] const fb::Document& document() const { return *doc_; }
+    [[nodiscard]] std::uint32_t ticks_per_second() const;
+    [[nodiscard]] std::uint16_t minor_version() const { return minor_; }
+
+    [[nodiscard]] std::uint32_t target_count() const;
+    [[nodiscard]] std::uint32_t animation_count() const;
+    [[nodiscard]] std::uint32_t sensor_count() const;
+    /// A target's resolved path as the tools print it: "SPATH:MODEL/door",
+    /// "TID:5", "HKEY:-12" (a camera role appended as "/POSITION" ...), or
+    /// "TOB:<name>" for a TargetObject without a Path. Written into `out`
+    /// (NUL-terminated, truncated to fit); returns the full length.
+    std::size_t target_path(std::uint32_t target, char* out, std::size_t capacity) const;
+    /// An animation's hierarchical name ("door/hinge"), "" when unnamed.
+    [[nodiscard]] std::string_view animation_name(std::uint32_t animation) const;
+    /// The index of the animation named `name`, or -1.
+    [[nodiscard]] std::int32_t find_animation(std::string_view name) const;
+    /// A string of Document.strings (switch paths, morph ids ...); "" if out of range.
+    [[nodiscard]] std::string_view string(std::uint32_t index) const;
+
+private:
+    Program() = default;
+    std::unique_ptr<std::uint8_t[]> copy_;  // only when the caller's buffer was misaligned
+    const fb::Document* doc_ = nullptr;
+    std::uint16_t minor_ = 0;
+};
+
+}  // namespace hsfanim::rt

@@ -1,0 +1,329 @@
+// Evaluating one interpolator (a channel) at a timeline position, and
+// applying its value to its target (reference §6.5-§6.16).
+//
+// Semantics decisions taken here:
+//   - The velocity curve: a timeline entry's Ease remaps the fraction of its
+//     interval by E (§6.5), Discrete holds the interval's start until its end;
+//     other curves on timeline entries are linear time.
+//   - Space curves per key k (segment k -> k + 1): Default and Linear lerp;
+//     Discrete jumps exactly at t_{k+1}; Hermite `b` is the §6.6 spline
+//     (neighbour replaced by the key itself at the ends or where the
+//     neighbouring key is linear or default, timing correction); Tcb `t` is
+//     the same with Kochanek-Bartels tangents (0 0 0 equals `b`); Follow is
+//     Hermite without timing correction, FollowLinear linear (§6.10). `ea`
+//     eases s first. Keys are placed at their timeline position's tick, which
+//     gives the durations of the timing correction.
+//   - `*` on key j takes key j-1's (effective) value; on key 0 the target's
+//     state captured at the animation's first evaluation since it started.
+//   - Quaternions: SLERP by default and on `l`; squad on `b` and `t`; [es N]
+//     before both; Discrete steps. Signs are fixed locally (each neighbour is
+//     put in the hemisphere of the key it meets), which gives the rotations of
+//     §6.9's sequential fix without state.
+//   - Follow path: the local Direction axis is turned onto the path's
+//     direction (estimated 0.01 ahead, wrapping) by the shortest arc; no roll
+//     correction (HOOPS's is unspecified, §13). Equal keys: position only.
+//   - AxisRot: absolute angle in degrees about the axis through the pivot;
+//     replaces the rotation. Scale and Pos replace their component.
+//   - Step kinds use key k on [t_k, t_{k+1}] (§6.12), and the last key once
+//     the animation has finished (at and after its end, as §6.12's "clamp"). Morphs: ids k and k+1
+//     with weight s (eased by `ea`); a `d` key holds k until t_{k+1}.
+//   - Trails: forward shows ticks [current, end], backward [0, current], full
+//     [0, end] (schema/README.md), end = the tick of the last key.
+#include <algorithm>
+#include <cmath>
+
+#include "hsfanim/rt/clock.h"
+#include "state.h"
+
+namespace hsfanim::rt {
+namespace {
+
+using fb::Curve;
+using fb::InterpolatorKind;
+using fb::KeyFlags;
+
+fb::Modifier modifier(const fb::Interpolator* ip, std::uint32_t k) {
+    if (ip->modifiers() == nullptr) return fb::Modifier();
+    return *ip->modifiers()->Get(k);
+}
+
+bool has(fb::Modifier m, KeyFlags f) { return (m.flags() & f) != KeyFlags::NONE; }
+
+bool linear_like(Curve c) { return c == Curve::Default || c == Curve::Linear || c == Curve::FollowLinear; }
+
+// The effective value of key j (component i), following '*' back to key 0.
+double key_value(const Channel& c, std::uint32_t j, std::uint32_t i) {
+    if (c.mods != nullptr) {
+        while (j > 0 && has(c.mods[j], KeyFlags::Hold)) --j;
+        if (j == 0 && has(c.mods[0], KeyFlags::Hold) && c.captured) return c.start[i];
+    }
+    return c.values[j * c.stride + i];
+}
+
+double key_time(const Player::State& s, const Channel& c, std::uint32_t j) {
+    return time_of(s.anims[c.animation].ticks, static_cast<double>(j) / c.ip->keys_per_tick());
+}
+
+TcbParams tcb(const fb::Interpolator* ip, std::uint32_t k) {
+    if (ip->tcb() == nullptr) return {};
+    const fb::Tcb* t = ip->tcb()->Get(k);
+    return {t->tension(), t->continuity(), t->bias()};
+}
+
+// A numeric channel (stride 1 or 3) at key segment (k, s): `out` gets `n` components.
+void numeric(const Player::State& st, const Channel& c, KeySegment ks, double* out, std::uint32_t n) {
+    const fb::Interpolator* ip = c.ip;
+    const std::uint32_t m = ip->key_count();
+    if (ks.last || m == 1) {
+        const std::uint32_t j = ks.last ? std::min(ks.k, m - 1) : 0;
+        for (std::uint32_t i = 0; i < n; ++i) out[i] = key_value(c, j, i);
+        return;
+    }
+    const std::uint32_t k = ks.k;
+    const fb::Modifier mod = modifier(ip, k);
+    double s = ks.s;
+    if (has(mod, KeyFlags::Ease)) s = ease(s);
+    const Curve curve = mod.curve();
+    if (curve == Curve::Discrete) {
+        for (std::uint32_t i = 0; i < n; ++i) out[i] = key_value(c, s < 1 ? k : k + 1, i);
+        return;
+    }
+    if (linear_like(curve)) {
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const double a = key_value(c, k, i);
+            out[i] = a + s * (key_value(c, k + 1, i) - a);
+        }
+        return;
+    }
+    // Hermite, Tcb, Follow.
+    const bool prev_ok = k > 0 && !linear_like(modifier(ip, k - 1).curve());
+    const bool next_ok = k + 2 < m && !linear_like(modifier(ip, k + 1).curve());
+    const double t1 = key_time(st, c, k), t2 = key_time(st, c, k + 1);
+    const double d0 = k > 0 ? t1 - key_time(st, c, k - 1) : 0;
+    const double d2 = k + 2 < m ? key_time(st, c, k + 2) - t2 : 0;
+    const bool tcb_curve = curve == Curve::Tcb;
+    const TcbParams a = tcb_curve ? tcb(ip, k) : TcbParams{};
+    const TcbParams b = tcb_curve ? tcb(ip, k + 1) : TcbParams{};
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const double p1 = key_value(c, k, i), p2 = key_value(c, k + 1, i);
+        const double p0 = prev_ok ? key_value(c, k - 1, i) : p1;
+        const double p3 = next_ok ? key_value(c, k + 2, i) : p2;
+        const Tangents t = kb_tangents(p0, p1, p2, p3, a, b, d0, t2 - t1, d2, curve != Curve::Follow);
+        out[i] = hermite(p1, p2, t.out, t.in, s);
+    }
+}
+
+Quat key_quat(const Channel& c, std::uint32_t j) {
+    return {static_cast<float>(key_value(c, j, 0)), static_cast<float>(key_value(c, j, 1)),
+            static_cast<float>(key_value(c, j, 2)), static_cast<float>(key_value(c, j, 3))};
+}
+
+Quat quaternion(const Channel& c, KeySegment ks) {
+    const fb::Interpolator* ip = c.ip;
+    const std::uint32_t m = ip->key_count();
+    if (ks.last || m == 1) return key_quat(c, ks.last ? std::min(ks.k, m - 1) : 0);
+    const std::uint32_t k = ks.k;
+    const fb::Modifier mod = modifier(ip, k);
+    double s = ks.s;
+    if (has(mod, KeyFlags::Ease)) s = ease(s);
+    Quat qa = key_quat(c, k), qb = key_quat(c, k + 1);
+    if (has(mod, KeyFlags::Spins) && ip->spins() != nullptr) return slerp_spins(qa, qb, s, ip->spins()->Get(k));
+    if (mod.curve() == Curve::Discrete) return s < 1 ? qa : qb;
+    if (mod.curve() == Curve::Hermite || mod.curve() == Curve::Tcb) {
+        if (dot(qa, qb) < 0) qb = negated(qb);
+        Quat q0 = k > 0 ? key_quat(c, k - 1) : qa;
+        Quat q3 = k + 2 < m ? key_quat(c, k + 2) : qb;
+        if (dot(q0, qa) < 0) q0 = negated(q0);
+        if (dot(qb, q3) < 0) q3 = negated(q3);
+        return squad(q0, qa, qb, q3, s);
+    }
+    return slerp(qa, qb, s);
+}
+
+// The key segment of a channel at `position` (ticks within the timeline);
+// false before the timeline starts.
+bool segment_at(const Player::State& s, const Channel& c, double position, std::uint32_t& hint, KeySegment& ks) {
+    const Anim& a = s.anims[c.animation];
+    TimelinePos tp = locate(a.ticks, position, hint);
+    if (tp.before) return false;
+    hint = tp.k;
+    const fb::Timeline* tl = s.doc->timelines()->Get(static_cast<flatbuffers::uoffset_t>(a.a->timeline()));
+    if (tl->modifiers() != nullptr && tp.k + 1 < a.ticks.size()) {
+        const fb::Modifier m = *tl->modifiers()->Get(tp.k);
+        if (has(m, KeyFlags::Ease)) tp.f = ease(tp.f);
+        if (m.curve() == Curve::Discrete) tp.f = tp.f < 1 ? 0 : 1;
+    }
+    ks = key_segment(tp.x(), c.ip->key_count(), c.ip->keys_per_tick());
+    return true;
+}
+
+Vec3 v3(const double* d) { return {static_cast<float>(d[0]), static_cast<float>(d[1]), static_cast<float>(d[2])}; }
+
+std::uint32_t string_key(const Channel& c, std::uint32_t key, std::uint32_t field, std::uint32_t stride) {
+    return c.ip->strings()->Get(key * stride + field);
+}
+
+void capture(Player::State& s, Channel& c) {
+    if (c.captured || !has(modifier(c.ip, 0), KeyFlags::Hold)) return;
+    c.captured = true;
+    const TargetState* t = c.target == none ? nullptr : &s.targets[c.target];
+    switch (c.ip->kind()) {
+        case InterpolatorKind::Pos:
+        case InterpolatorKind::Trail:
+            if (t != nullptr) c.start[0] = t->translation.x, c.start[1] = t->translation.y, c.start[2] = t->translation.z;
+            break;
+        case InterpolatorKind::Scale:
+            if (t != nullptr) c.start[0] = t->scale.x, c.start[1] = t->scale.y, c.start[2] = t->scale.z;
+            break;
+        case InterpolatorKind::QuatRot:
+            if (t != nullptr) {
+                c.start[0] = t->rotation.x, c.start[1] = t->rotation.y, c.start[2] = t->rotation.z;
+                c.start[3] = t->rotation.w;
+            }
+            break;
+        case InterpolatorKind::Color:
+            if (c.slot != none && s.colors[c.slot].set) {
+                const Vec3 v = s.colors[c.slot].rgb;
+                c.start[0] = v.x, c.start[1] = v.y, c.start[2] = v.z;
+            }
+            break;
+        default: break;  // AxisRot: 0 degrees
+    }
+}
+
+}  // namespace
+
+Vec3 sample_position(const Player::State& s, const Channel& c, double tick) {
+    std::uint32_t hint = 0;
+    KeySegment ks;
+    double p[3] = {0, 0, 0};
+    if (segment_at(s, c, tick, hint, ks)) numeric(s, c, ks, p, 3);
+    return v3(p);
+}
+
+void evaluate_channel(Player::State& s, Channel& c, double position, bool at_end) {
+    KeySegment ks;
+    if (!segment_at(s, c, position, c.hint, ks)) return;
+    if (at_end) ks = KeySegment{c.ip->key_count() - 1, 1, true};
+    capture(s, c);
+    TargetState* t = c.target == none ? nullptr : &s.targets[c.target];
+    AnimationState& out = s.out[c.animation];
+    const std::uint32_t m = c.ip->key_count();
+    const std::uint32_t step_key = ks.last ? m - 1 : ks.k;
+    double v[3] = {0, 0, 0};
+    switch (c.ip->kind()) {
+        case InterpolatorKind::Pos: {
+            if (t == nullptr) break;
+            numeric(s, c, ks, v, 3);
+            t->translation = v3(v);
+            const Curve curve = modifier(c.ip, std::min(ks.k, m - 1)).curve();
+            if ((c.ip->follow_path() || curve == Curve::Follow || curve == Curve::FollowLinear) && m > 1) {
+                // Direction from 0.01 further along the parameter, wrapping to the next segment (and to 0).
+                KeySegment ahead = ks.last ? KeySegment{m - 2, 1, false} : ks;
+                ahead.s += 0.01;
+                if (ahead.s > 1) {
+                    ahead.s -= 1;
+                    ahead.k = ahead.k + 1 < m - 1 ? ahead.k + 1 : 0;
+                }
+                double w[3];
+                numeric(s, c, ahead, w, 3);
+                double here[3];
+                KeySegment base = ks.last ? KeySegment{m - 2, 1, false} : ks;
+                numeric(s, c, base, here, 3);
+                const double dx = w[0] - here[0], dy = w[1] - here[1], dz = w[2] - here[2];
+                const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
+                if (l > 1e-9) {
+                    const fb::Vec3* d = c.ip->direction();
+                    const Vec3 from = d == nullptr ? Vec3{0, 1, 0} : Vec3{d->x(), d->y(), d->z()};
+                    t->rotation = rotation_between(
+                        from, {static_cast<float>(dx / l), static_cast<float>(dy / l), static_cast<float>(dz / l)});
+                }
+            }
+            break;
+        }
+        case InterpolatorKind::Scale:
+            if (t == nullptr) break;
+            numeric(s, c, ks, v, 3);
+            t->scale = v3(v);
+            break;
+        case InterpolatorKind::AxisRot: {
+            if (t == nullptr) break;
+            numeric(s, c, ks, v, 1);
+            const fb::Vec3* ax = c.ip->axis();
+            const Vec3 axis = ax == nullptr ? Vec3{0, 0, 1} : Vec3{ax->x(), ax->y(), ax->z()};
+            t->rotation = axis_angle(axis, v[0]);
+            break;
+        }
+        case InterpolatorKind::QuatRot:
+            if (t == nullptr) break;
+            t->rotation = quaternion(c, ks);
+            break;
+        case InterpolatorKind::Color:
+            if (c.slot == none) break;
+            numeric(s, c, ks, v, 3);
+            s.colors[c.slot].rgb = v3(v);
+            s.colors[c.slot].set = true;
+            break;
+        case InterpolatorKind::Matrix:
+            if (t == nullptr) break;
+            for (std::uint32_t i = 0; i < 16; ++i) t->matrix.m[i] = c.ip->values()->Get(step_key * 16 + i);
+            t->matrix_key = true;
+            break;
+        case InterpolatorKind::SegSwitch: {
+            const std::uint32_t shown = string_key(c, step_key, 0, 1);
+            out.seg_switch = shown;
+            for (std::uint32_t j = 0; j < m; ++j) {
+                const std::uint32_t str = string_key(c, j, 0, 1);
+                const std::uint32_t tt = s.string_target[str];
+                if (tt != none) s.targets[tt].visible = str == shown;
+            }
+            break;
+        }
+        case InterpolatorKind::AttSwitch:
+            if (t != nullptr) t->attribute = string_key(c, step_key, 0, 1);
+            break;
+        case InterpolatorKind::SegMove:
+            if (t != nullptr) t->segment = string_key(c, step_key, 0, 1);
+            break;
+        case InterpolatorKind::InstanceCreate:
+            for (std::uint32_t f = 0; f < 3; ++f) out.instance[f] = string_key(c, step_key, f, 3);
+            break;
+        case InterpolatorKind::VertexMorph:
+        case InterpolatorKind::ColorMorph: {
+            if (t == nullptr) break;
+            MorphState& ms = c.ip->kind() == InterpolatorKind::VertexMorph ? t->vertex_morph : t->color_morph;
+            if (ks.last || m == 1) {
+                ms.from = ms.to = string_key(c, step_key, 0, 1);
+                ms.weight = 0;
+                break;
+            }
+            const fb::Modifier mod = modifier(c.ip, ks.k);
+            double w = ks.s;
+            if (has(mod, KeyFlags::Ease)) w = ease(w);
+            if (mod.curve() == Curve::Discrete) {
+                ms.from = ms.to = string_key(c, w < 1 ? ks.k : ks.k + 1, 0, 1);
+                ms.weight = 0;
+            } else {
+                ms.from = string_key(c, ks.k, 0, 1);
+                ms.to = string_key(c, ks.k + 1, 0, 1);
+                ms.weight = static_cast<float>(w);
+            }
+            break;
+        }
+        case InterpolatorKind::Trail: {
+            if (c.slot == none) break;
+            TrailState& tr = s.trails[c.slot];
+            const double end_tick = time_of(s.anims[c.animation].ticks, static_cast<double>(m - 1) / c.ip->keys_per_tick());
+            const auto end = static_cast<std::uint32_t>(std::floor(end_tick)) + 1;
+            const auto now = std::min(end, static_cast<std::uint32_t>(std::floor(std::max(0.0, position))) + 1);
+            switch (c.ip->trail_type()) {
+                case fb::TrailType::Forward: tr.first = now - 1, tr.last = end; break;
+                case fb::TrailType::Backward: tr.first = 0, tr.last = now; break;
+                case fb::TrailType::Full: tr.first = 0, tr.last = end; break;
+            }
+            break;
+        }
+    }
+}
+
+}  // namespace hsfanim::rt

@@ -1,0 +1,119 @@
+// Time to positions. Decisions (beyond the header's contract):
+//   - The loop period is the animation's length measured from tick 0 (as
+//     HOOPS, §6.3): a timeline starting after 0 has a dead stretch per cycle.
+//   - An animation is finished on the tick it reaches the end of its last
+//     cycle (r >= total), so ONANIMFINISHED of a timeline ending at 8 fires at
+//     tick 8 (HOOPS: the first frame after it).
+//   - Positions within 1e-9 of a key's exact position count as exact, so that
+//     rounding of j / keys_per_tick does not move a switch by a segment.
+#include <algorithm>
+#include <cmath>
+
+#include "hsfanim/rt/clock.h"
+#include "hsfanim/rt/maths.h"
+
+namespace hsfanim::rt {
+
+TimelinePos locate(std::span<const std::uint32_t> ticks, double r, std::uint32_t hint) {
+    TimelinePos out;
+    const std::size_t n = ticks.size();
+    if (n == 0 || r < ticks[0]) {
+        out.before = true;
+        return out;
+    }
+    if (n == 1) {
+        // The single tick: position 0 at it, extended by one tick per position after it.
+        out.k = 0;
+        out.f = 0;
+        if (r > ticks[0]) {
+            const double e = r - ticks[0];
+            out.k = static_cast<std::uint32_t>(std::min(std::ceil(e) - 1, 2147483647.0));
+            out.f = e - out.k;
+        }
+        return out;
+    }
+    const double last = ticks[n - 1];
+    if (r > last) {
+        const double span = last - ticks[n - 2];
+        const double e = (r - last) / span;  // intervals past the last tick
+        const double whole = std::min(std::ceil(e) - 1, 2147483647.0);
+        out.k = static_cast<std::uint32_t>(n - 1 + static_cast<std::size_t>(whole));
+        out.f = e - whole;
+        return out;
+    }
+    // Smallest i >= 1 with t_i >= r: try the hint (and the next interval) first.
+    std::size_t i = 0;
+    if (hint + 1 < n && ticks[hint] <= r && r <= ticks[hint + 1] && (hint == 0 || ticks[hint] < r)) {
+        i = hint + 1;
+    } else if (hint + 2 < n && ticks[hint + 1] < r && r <= ticks[hint + 2]) {
+        i = hint + 2;
+    } else {
+        const auto it = std::lower_bound(ticks.begin() + 1, ticks.end(), r,
+                                         [](std::uint32_t t, double v) { return t < v; });
+        i = static_cast<std::size_t>(it - ticks.begin());
+    }
+    if (r == ticks[0]) i = 1;
+    out.k = static_cast<std::uint32_t>(i - 1);
+    out.f = (r - ticks[i - 1]) / (static_cast<double>(ticks[i]) - ticks[i - 1]);
+    return out;
+}
+
+double time_of(std::span<const std::uint32_t> ticks, double x) {
+    const std::size_t n = ticks.size();
+    if (n == 0) return 0;
+    if (n == 1) return ticks[0] + std::max(0.0, x);
+    if (x <= 0) return ticks[0];
+    const double last = static_cast<double>(n - 1);
+    if (x >= last) return ticks[n - 1] + (x - last) * (static_cast<double>(ticks[n - 1]) - ticks[n - 2]);
+    const auto k = static_cast<std::size_t>(x);
+    const double f = x - static_cast<double>(k);
+    return ticks[k] + f * (static_cast<double>(ticks[k + 1]) - ticks[k]);
+}
+
+KeySegment key_segment(double x, std::uint32_t key_count, std::uint32_t keys_per_tick) {
+    KeySegment out;
+    if (key_count <= 1) {
+        out.last = true;
+        return out;
+    }
+    double y = x * keys_per_tick;
+    const double nearest = std::round(y);
+    if (std::fabs(y - nearest) < 1e-9) y = nearest;
+    if (y <= 0) return out;
+    const double last = key_count - 1;
+    if (y > last) {
+        out.k = key_count - 1;
+        out.last = true;
+        out.s = 1;
+        return out;
+    }
+    const double c = std::ceil(y) - 1;
+    out.k = static_cast<std::uint32_t>(c);
+    out.s = y - c;
+    return out;
+}
+
+Phase phase(double r, double length, std::uint32_t loop, bool rloop, double accel, double decel) {
+    Phase out;
+    if (r < 0) return out;
+    out.started = true;
+    if (length <= 0) {
+        out.finished = true;
+        return out;
+    }
+    const double cycle = rloop ? 2 * length : length;
+    if (loop != 1) {
+        const double cycles = loop == 0 ? 1.0 : static_cast<double>(loop);
+        if (r >= cycles * cycle) {
+            out.finished = true;
+            out.position = rloop ? 0 : length;
+            return out;
+        }
+    }
+    double q = std::fmod(r, cycle);
+    if (rloop && q > length) q = cycle - q;
+    out.position = trapezoid(q, length, accel, decel);
+    return out;
+}
+
+}  // namespace hsfanim::rt

@@ -1,0 +1,457 @@
+// Player: scheduling, the clock, controls and read-back.
+//
+// Semantics decisions taken here (DECISIONS §5, reference §6.2-§6.4):
+//   - Every animation has its own clock: it waits the Document's Delay plus
+//     its own (resolved, hence inherited) Delay from tick 0, then its relative
+//     tick starts at CurrentTick. A nested animation's clock runs only while
+//     its parent's is scheduled, so it is timed from its parent's start (its
+//     Delay counts from the same origin; an inherited Delay adds nothing).
+//   - The length of an animation is the tick of its last key over all its
+//     interpolators (keys past the last tick extend its last interval), at
+//     least the last tick; it is the loop period.
+//   - advance moves the clock in sub-steps that end exactly at every event:
+//     a delay running out, an animation reaching its end, a sensor arming, a
+//     delayed action falling due; channels are evaluated once, at the end.
+//   - Controls act on the whole subtree. activate continues from the current
+//     position (a finished animation starts over), deactivate stops where it
+//     is, reset stops and applies position 0, restart starts over at 0.
+//   - An animation is applied while its clock runs, and once more on the
+//     step it finishes or is reset; targets keep what was applied last.
+//   - Several animations on one target apply in animation order, channels in
+//     document order, each replacing its component (§6.8).
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "hsfanim/rt/clock.h"
+#include "state.h"
+
+namespace hsfanim::rt {
+namespace {
+
+using flatbuffers::uoffset_t;
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+double total_length(const Anim& a) {
+    const std::uint32_t loop = a.a->loop();
+    if (loop == 1 && a.length > 0) return inf;
+    const double cycle = a.a->rloop() ? 2 * a.length : a.length;
+    return (loop == 0 ? 1.0 : static_cast<double>(loop)) * cycle;
+}
+
+bool clock_runs(const Player::State& s, std::uint32_t i) {
+    // An animation's clock runs when it and every ancestor is scheduled.
+    for (std::int32_t j = static_cast<std::int32_t>(i); j >= 0; j = s.anims[static_cast<std::size_t>(j)].a->parent()) {
+        if (!s.anims[static_cast<std::size_t>(j)].scheduled) return false;
+    }
+    return true;
+}
+
+template <class F>
+void subtree(Player::State& s, std::uint32_t i, F f) {
+    const std::uint32_t end = i + 1 + s.anims[i].a->descendant_count();
+    for (std::uint32_t j = i; j < end; ++j) f(s.anims[j], j);
+}
+
+void reset_channels(Player::State& s, std::uint32_t anim) {
+    Anim& a = s.anims[anim];
+    for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) {
+        s.channels[c].captured = false;
+        s.channels[c].hint = 0;
+    }
+}
+
+void evaluate(Player::State& s) {
+    for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
+        Anim& a = s.anims[i];
+        AnimationState& o = s.out[i];
+        const bool runs = clock_runs(s, i) && a.wait <= 0 && !a.finished;
+        const Phase ph = phase(runs || a.evaluate_once ? a.r : -1, a.length, a.a->loop(), a.a->rloop(),
+                               a.a->accel_time(), a.a->decel_time());
+        o.scheduled = a.scheduled && !a.finished;
+        o.finished = a.finished;
+        o.tick = a.r;
+        if (!ph.started) {
+            o.running = false;
+            continue;
+        }
+        o.position = ph.position;
+        o.running = runs && !a.finished;
+        a.evaluate_once = false;
+        if (a.a->timeline() < 0) continue;
+        for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) {
+            evaluate_channel(s, s.channels[c], ph.position, ph.finished && !a.a->rloop());
+        }
+    }
+    for (std::size_t t = 0; t < s.targets.size(); ++t) {
+        TargetState& ts = s.targets[t];
+        if (ts.matrix_key) continue;
+        const fb::Vec3* p = s.doc->targets()->Get(static_cast<uoffset_t>(t))->pivot();
+        const Vec3 pivot = p == nullptr ? Vec3{} : Vec3{p->x(), p->y(), p->z()};
+        ts.matrix = compose(ts.translation, ts.rotation, ts.scale, pivot);
+    }
+}
+
+bool same(const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+bool same(const Quat& a, const Quat& b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
+bool same(const MorphState& a, const MorphState& b) { return a.from == b.from && a.to == b.to && a.weight == b.weight; }
+
+void begin(Player::State& s) {
+    std::copy(s.targets.begin(), s.targets.end(), s.previous.begin());
+    std::copy(s.colors.begin(), s.colors.end(), s.previous_colors.begin());
+    std::copy(s.out.begin(), s.out.end(), s.previous_out.begin());
+}
+
+void finish(Player::State& s) {
+    for (std::size_t i = 0; i < s.colors.size(); ++i) {
+        s.colors[i].changed = !same(s.colors[i].rgb, s.previous_colors[i].rgb) || s.colors[i].set != s.previous_colors[i].set;
+    }
+    for (std::size_t i = 0; i < s.targets.size(); ++i) {
+        TargetState& t = s.targets[i];
+        const TargetState& p = s.previous[i];
+        std::uint32_t c = 0;
+        if (!same(t.translation, p.translation)) c |= changed_translation;
+        if (!same(t.rotation, p.rotation)) c |= changed_rotation;
+        if (!same(t.scale, p.scale)) c |= changed_scale;
+        if (std::memcmp(t.matrix.m, p.matrix.m, sizeof t.matrix.m) != 0) c |= changed_matrix;
+        if (t.visible != p.visible) c |= changed_visible;
+        if (t.attribute != p.attribute) c |= changed_attribute;
+        if (t.segment != p.segment) c |= changed_segment;
+        if (!same(t.vertex_morph, p.vertex_morph)) c |= changed_vertex_morph;
+        if (!same(t.color_morph, p.color_morph)) c |= changed_color_morph;
+        for (std::uint32_t k = t.first_color; k < t.first_color + t.color_count; ++k) {
+            if (s.colors[k].changed) c |= changed_color;
+        }
+        t.changed = c;
+    }
+    for (std::size_t i = 0; i < s.out.size(); ++i) {
+        const AnimationState& a = s.out[i];
+        const AnimationState& b = s.previous_out[i];
+        s.out[i].changed = a.seg_switch != b.seg_switch || std::memcmp(a.instance, b.instance, sizeof a.instance) != 0 ||
+                           a.running != b.running || a.finished != b.finished || a.scheduled != b.scheduled;
+    }
+}
+
+// Ticks until the next event; inf when none.
+double next_event(const Player::State& s) {
+    double next = next_sensor_time(s);
+    for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
+        const Anim& a = s.anims[i];
+        if (!clock_runs(s, i) || a.finished) continue;
+        if (a.wait > 0) {
+            next = std::min(next, a.wait);
+        } else {
+            next = std::min(next, std::max(0.0, total_length(a) - a.r));
+        }
+    }
+    return next;
+}
+
+void step(Player::State& s, double ticks) {
+    double remaining = ticks;
+    // Each pass ends at an event or the end; a bound keeps pathological
+    // chains (an animation of length 0 restarted by its own finish) finite.
+    for (int pass = 0; pass < 100000; ++pass) {
+        const double h = std::min(remaining, next_event(s));
+        s.now += h;
+        remaining -= h;
+        for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
+            if (!clock_runs(s, i)) continue;
+            Anim& a = s.anims[i];
+            double d = h;
+            if (a.wait > 0) {
+                const double w = std::min(a.wait, d);
+                a.wait -= w;
+                d -= w;
+                if (a.wait > 0) continue;
+            }
+            if (!a.finished) a.r += d;
+        }
+        advance_sensor_waits(s, h);
+        // Finishing: the final state is applied on this step, then ONANIMFINISHED.
+        for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
+            Anim& a = s.anims[i];
+            if (!clock_runs(s, i) || a.wait > 0 || a.finished) continue;
+            if (a.r >= total_length(a)) {
+                a.finished = true;  // stays scheduled: its children keep their clock
+                a.evaluate_once = true;
+                fire_event(s, fb::Event::OnAnimFinished, fb::RefKind::Animation, static_cast<std::int32_t>(i), nullptr);
+            }
+        }
+        run_due_actions(s);
+        check_level_sensors(s);
+        if (remaining <= 0) break;
+    }
+    evaluate(s);
+}
+
+}  // namespace
+
+bool anim_running(const Player::State& s, std::uint32_t anim) {
+    const Anim& a = s.anims[anim];
+    return clock_runs(s, anim) && a.wait <= 0 && !a.finished;
+}
+
+void schedule_initial(Player::State& s) {
+    for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
+        Anim& a = s.anims[i];
+        a.scheduled = a.a->active();
+        a.wait = static_cast<double>(s.doc->delay()) + a.a->delay();
+        a.r = a.a->current_tick();
+        a.finished = false;
+        a.evaluate_once = false;
+    }
+}
+
+void control_activate(Player::State& s, std::uint32_t anim, double delay) {
+    if (anim >= s.anims.size()) return;
+    if (s.anims[anim].finished) {
+        control_restart(s, anim, delay);
+        return;
+    }
+    subtree(s, anim, [&](Anim& a, std::uint32_t) {
+        a.scheduled = true;
+        a.wait = delay;
+    });
+}
+
+void control_deactivate(Player::State& s, std::uint32_t anim) {
+    if (anim >= s.anims.size()) return;
+    subtree(s, anim, [&](Anim& a, std::uint32_t) { a.scheduled = false; });
+}
+
+void control_reset(Player::State& s, std::uint32_t anim) {
+    if (anim >= s.anims.size()) return;
+    subtree(s, anim, [&](Anim& a, std::uint32_t j) {
+        a.scheduled = false;
+        a.finished = false;
+        a.r = 0;
+        a.wait = 0;
+        a.evaluate_once = true;
+        reset_channels(s, j);
+    });
+}
+
+void control_restart(Player::State& s, std::uint32_t anim, double delay) {
+    if (anim >= s.anims.size()) return;
+    const double base = s.anims[anim].a->delay();
+    subtree(s, anim, [&](Anim& a, std::uint32_t j) {
+        a.scheduled = true;
+        a.finished = false;
+        a.r = 0;
+        a.wait = delay + std::max(0.0, static_cast<double>(a.a->delay()) - base);
+        reset_channels(s, j);
+    });
+}
+
+// ---- Player ----------------------------------------------------------------------------------
+
+Player::Player(std::unique_ptr<State> state) : s_(std::move(state)) {}
+Player::Player(Player&&) noexcept = default;
+Player& Player::operator=(Player&&) noexcept = default;
+Player::~Player() = default;
+
+std::optional<Player> Player::create(const Program& program) {
+    auto s = std::unique_ptr<State>(new (std::nothrow) State());
+    if (!s) return std::nullopt;
+    const fb::Document& d = program.document();
+    s->program = &program;
+    s->doc = &d;
+    const std::uint32_t nt = program.target_count();
+    const std::uint32_t na = program.animation_count();
+    s->targets.resize(nt);
+    for (std::uint32_t t = 0; t < nt; ++t) {
+        const fb::Target* ft = d.targets()->Get(t);
+        TargetState& ts = s->targets[t];
+        if (const fb::Quat* q = ft->rotation()) ts.rotation = {q->x(), q->y(), q->z(), q->w()};
+        if (const fb::Vec3* v = ft->scale()) ts.scale = {v->x(), v->y(), v->z()};
+    }
+    // Channels, colour and trail slots (grouped by target).
+    std::uint32_t nc = 0;
+    for (std::uint32_t i = 0; i < na; ++i) nc += d.animations()->Get(i)->interpolator_count();
+    s->channels.resize(nc);
+    s->anims.resize(na);
+    s->out.resize(na);
+    std::uint32_t c = 0;
+    for (std::uint32_t i = 0; i < na; ++i) {
+        const fb::Animation* fa = d.animations()->Get(i);
+        Anim& a = s->anims[i];
+        a.a = fa;
+        a.first_channel = c;
+        a.channel_count = fa->interpolator_count();
+        if (fa->timeline() >= 0) {
+            const auto* ticks = d.timelines()->Get(static_cast<uoffset_t>(fa->timeline()))->ticks();
+            a.ticks = std::span<const std::uint32_t>(ticks->data(), ticks->size());
+            a.length = a.ticks.back();
+        }
+        for (std::uint32_t k = 0; k < fa->interpolator_count(); ++k, ++c) {
+            Channel& ch = s->channels[c];
+            ch.animation = i;
+            ch.ip = d.interpolators()->Get(fa->first_interpolator() + k);
+            if (ch.ip->modifiers() != nullptr) ch.mods = ch.ip->modifiers()->Get(0);
+            if (ch.ip->values() != nullptr) {
+                ch.values = ch.ip->values()->data();
+                ch.stride = ch.ip->values()->size() / ch.ip->key_count();
+            }
+            ch.target = fa->target() < 0 ? none : static_cast<std::uint32_t>(fa->target());
+            const double last = time_of(a.ticks, static_cast<double>(ch.ip->key_count() - 1) / ch.ip->keys_per_tick());
+            a.length = std::max(a.length, last);
+        }
+    }
+    for (std::uint32_t t = 0; t < nt; ++t) {
+        TargetState& ts = s->targets[t];
+        ts.first_color = static_cast<std::uint32_t>(s->colors.size());
+        ts.first_trail = static_cast<std::uint32_t>(s->trails.size());
+        for (std::uint32_t k = 0; k < nc; ++k) {
+            Channel& ch = s->channels[k];
+            if (ch.target != t) continue;
+            if (ch.ip->kind() == fb::InterpolatorKind::Color) {
+                ch.slot = static_cast<std::uint32_t>(s->colors.size());
+                ColorState cs;
+                cs.interpolator = s->anims[ch.animation].a->first_interpolator() + (k - s->anims[ch.animation].first_channel);
+                cs.component = static_cast<std::uint8_t>(ch.ip->color_component());
+                s->colors.push_back(cs);
+            } else if (ch.ip->kind() == fb::InterpolatorKind::Trail) {
+                ch.slot = static_cast<std::uint32_t>(s->trails.size());
+                TrailState tr;
+                tr.channel = k;
+                s->trails.push_back(tr);
+            }
+        }
+        ts.color_count = static_cast<std::uint32_t>(s->colors.size()) - ts.first_color;
+        ts.trail_count = static_cast<std::uint32_t>(s->trails.size()) - ts.first_trail;
+    }
+    // Strings that name a target's segment (SegSwitch visibility).
+    const std::uint32_t ns = d.strings() == nullptr ? 0 : d.strings()->size();
+    s->string_target.assign(ns, none);
+    for (std::uint32_t str = 0; str < ns; ++str) {
+        std::string_view v = program.string(str);
+        if (v.starts_with("SPATH:")) v.remove_prefix(6);
+        for (std::uint32_t t = 0; t < nt; ++t) {
+            const fb::Target* ft = d.targets()->Get(t);
+            if (ft->kind() == fb::TargetKind::Spath && ft->descriptor() != nullptr && ft->descriptor()->string_view() == v) {
+                s->string_target[str] = t;
+                break;
+            }
+        }
+    }
+    std::uint32_t actions = 0;
+    for (std::uint32_t i = 0; i < program.sensor_count(); ++i) {
+        const auto* acts = d.sensors()->Get(i)->actions();
+        actions += acts == nullptr ? 0 : acts->size();
+    }
+    s->sensors.resize(program.sensor_count());
+    s->pending.resize(std::max<std::size_t>(64, std::size_t{actions} * 4));
+    s->queue.resize(std::max<std::size_t>(64, std::size_t{actions} * 4));
+    s->previous = s->targets;
+    s->initial = s->targets;
+    s->previous_colors = s->colors;
+    s->previous_out = s->out;
+    Player p(std::move(s));
+    p.seek(0);
+    return p;
+}
+
+void Player::advance(double seconds) {
+    if (!std::isfinite(seconds) || seconds < 0) return;
+    advance_ticks(seconds * s_->program->ticks_per_second());
+}
+
+void Player::advance_ticks(double ticks) {
+    if (!std::isfinite(ticks) || ticks < 0) return;
+    begin(*s_);
+    step(*s_, ticks);
+    finish(*s_);
+}
+
+void Player::seek(double tick) {
+    if (!std::isfinite(tick) || tick < 0) return;
+    State& s = *s_;
+    begin(s);
+    s.now = 0;
+    std::copy(s.initial.begin(), s.initial.end(), s.targets.begin());
+    for (ColorState& c : s.colors) c.set = false, c.rgb = {};
+    for (TrailState& t : s.trails) t.first = t.last = 0;
+    for (AnimationState& o : s.out) o = AnimationState{};
+    for (Channel& c : s.channels) c.captured = false, c.hint = 0;
+    s.pending_count = 0;
+    s.depth = 0;
+    schedule_initial(s);
+    sensors_initial(s);
+    step(s, tick);
+    finish(s);
+}
+
+double Player::tick() const { return s_->now; }
+
+void Player::post(InputEvent event, std::uint32_t target) {
+    if (target >= s_->targets.size()) return;
+    begin(*s_);
+    const fb::Event e = event == InputEvent::click         ? fb::Event::OnLClick
+                        : event == InputEvent::mouse_enter ? fb::Event::OnMouseEnter
+                                                           : fb::Event::OnMouseLeave;
+    fire_event(*s_, e, fb::RefKind::Target, static_cast<std::int32_t>(target), nullptr);
+    run_due_actions(*s_);
+    step(*s_, 0);
+    finish(*s_);
+}
+
+void Player::activate(std::uint32_t a, std::uint32_t delay) {
+    begin(*s_);
+    control_activate(*s_, a, delay);
+    step(*s_, 0);
+    finish(*s_);
+}
+void Player::deactivate(std::uint32_t a) {
+    begin(*s_);
+    control_deactivate(*s_, a);
+    step(*s_, 0);
+    finish(*s_);
+}
+void Player::reset(std::uint32_t a) {
+    begin(*s_);
+    control_reset(*s_, a);
+    step(*s_, 0);
+    finish(*s_);
+}
+void Player::restart(std::uint32_t a) {
+    begin(*s_);
+    control_restart(*s_, a, 0);
+    step(*s_, 0);
+    finish(*s_);
+}
+
+// Out of range: a default state (documented), never an out-of-bounds read.
+namespace {
+const TargetState kNoTarget{};
+const AnimationState kNoAnimation{};
+}  // namespace
+
+const TargetState& Player::target(std::uint32_t t) const { return t < s_->targets.size() ? s_->targets[t] : kNoTarget; }
+std::uint32_t Player::target_count() const { return static_cast<std::uint32_t>(s_->targets.size()); }
+const AnimationState& Player::animation(std::uint32_t a) const { return a < s_->out.size() ? s_->out[a] : kNoAnimation; }
+std::span<const ColorState> Player::colors(const TargetState& t) const {
+    return std::span<const ColorState>(s_->colors).subspan(t.first_color, t.color_count);
+}
+std::span<const TrailState> Player::trails(const TargetState& t) const {
+    return std::span<const TrailState>(s_->trails).subspan(t.first_trail, t.trail_count);
+}
+Vec3 Player::trail_point(const TrailState& trail, std::uint32_t i) const {
+    const Channel& c = s_->channels[trail.channel];
+    const Vec3 p = sample_position(*s_, c, static_cast<double>(trail.first) + i);
+    const fb::Vec3* pv = c.target == none ? nullptr : s_->doc->targets()->Get(c.target)->pivot();
+    if (pv == nullptr) return p;
+    return {p.x - pv->x(), p.y - pv->y(), p.z - pv->z()};
+}
+bool Player::sensor_armed(std::uint32_t sensor) const { return sensor < s_->sensors.size() && s_->sensors[sensor].armed; }
+std::span<const HostAction> Player::actions() const { return std::span<const HostAction>(s_->queue).first(s_->queue_count); }
+void Player::clear_actions() { s_->queue_count = 0; }
+std::uint32_t Player::dropped_actions() const { return s_->dropped; }
+void Player::set_action_callback(ActionCallback callback, void* user) {
+    s_->callback = callback;
+    s_->user = user;
+}
+
+}  // namespace hsfanim::rt

@@ -1,0 +1,467 @@
+// Opening a .hsfa buffer: the checks in the order the header promises.
+//
+// Why each step is here (design/reliability.md §3): the verifier checks
+// ranges and alignment relative to the buffer start only, so the start is
+// made 8-byte aligned first; it checks neither enums, nor floats, nor the
+// indices one table holds into another vector, so those are checked below,
+// once, and playback then indexes without checks. max_tables bounds DAG
+// amplification: in a tree every table takes at least 4 bytes of its own, so
+// more visits than size / 4 mean shared offsets, which compilers never write.
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+#include <new>
+
+#include "hsfanim/fb/hsfanim_generated.h"
+#include "hsfanim/rt/program.h"
+
+namespace hsfanim::rt {
+namespace {
+
+namespace fbs = flatbuffers;
+
+template <class V>
+std::size_t len(const V* v) {
+    return v == nullptr ? 0 : v->size();
+}
+
+bool finite(float x) { return std::isfinite(x); }
+bool finite(const fb::Vec3* v) { return v == nullptr || (finite(v->x()) && finite(v->y()) && finite(v->z())); }
+bool unit(double x, double y, double z, double w) { return std::fabs(std::sqrt(x * x + y * y + z * z + w * w) - 1) <= 1e-4; }
+bool unit(const fb::Vec3* v) { return v == nullptr || unit(v->x(), v->y(), v->z(), 0); }
+
+std::uint32_t stride(fb::InterpolatorKind k) {
+    switch (k) {
+        case fb::InterpolatorKind::QuatRot: return 4;
+        case fb::InterpolatorKind::AxisRot: return 1;
+        case fb::InterpolatorKind::Matrix: return 16;
+        case fb::InterpolatorKind::InstanceCreate: return 3;
+        case fb::InterpolatorKind::SegSwitch:
+        case fb::InterpolatorKind::AttSwitch:
+        case fb::InterpolatorKind::SegMove:
+        case fb::InterpolatorKind::VertexMorph:
+        case fb::InterpolatorKind::ColorMorph: return 1;
+        default: return 3;  // Pos, Trail, Scale, Color
+    }
+}
+
+bool string_keys(fb::InterpolatorKind k) {
+    switch (k) {
+        case fb::InterpolatorKind::SegSwitch:
+        case fb::InterpolatorKind::AttSwitch:
+        case fb::InterpolatorKind::SegMove:
+        case fb::InterpolatorKind::VertexMorph:
+        case fb::InterpolatorKind::ColorMorph:
+        case fb::InterpolatorKind::InstanceCreate: return true;
+        default: return false;
+    }
+}
+
+template <class E>
+bool in_enum(E e, E max) {
+    return static_cast<unsigned>(e) <= static_cast<unsigned>(max);
+}
+
+fbs::uoffset_t u(std::size_t i) { return static_cast<fbs::uoffset_t>(i); }
+
+// The schema's invariants; the first broken one is written to `error`.
+class Invariants {
+public:
+    Invariants(const fb::Document& d, Error* e) : d_(d), e_(e) {}
+
+    bool check() { return document() && targets() && timelines() && interpolators() && animations() && sensors(); }
+
+private:
+    bool fail(const char* fmt, ...) __attribute__((format(printf, 2, 3))) {
+        if (e_ != nullptr) {
+            e_->code = ErrorCode::invariant;
+            va_list args;
+            va_start(args, fmt);
+            std::vsnprintf(e_->message, sizeof e_->message, fmt, args);
+            va_end(args);
+        }
+        return false;
+    }
+
+    bool document() {
+        if (d_.ticks_per_second() == 0) return fail("D2: ticks_per_second is 0");
+        return true;
+    }
+
+    bool targets() {
+        for (std::size_t i = 0; i < len(d_.targets()); ++i) {
+            const fb::Target* t = d_.targets()->Get(u(i));
+            if (!in_enum(t->kind(), fb::TargetKind::MAX) || !in_enum(t->camera(), fb::CameraRole::MAX)) {
+                return fail("E1: target %zu has an unknown kind or camera role", i);
+            }
+            if (!finite(t->pivot()) || !finite(t->scale())) return fail("I5: target %zu has a value that is not finite", i);
+            if (const fb::Quat* q = t->rotation(); q != nullptr && !unit(q->x(), q->y(), q->z(), q->w())) {
+                return fail("target %zu has a rotation that is not a unit quaternion", i);
+            }
+            for (std::size_t s = 0; s < len(t->sub_targets()); ++s) {
+                if (!in_enum(t->sub_targets()->Get(u(s))->type(), fb::SubTargetType::MAX)) {
+                    return fail("E1: target %zu has a sub-target of unknown type", i);
+                }
+            }
+        }
+        return true;
+    }
+
+    bool modifiers(const fbs::Vector<const fb::Modifier*>* m, const fbs::Vector<const fb::Tcb*>* tcb, std::size_t n,
+                   const char* what, std::size_t i) {
+        if (m != nullptr && m->size() != n) return fail("T2/I3: %s %zu has %u modifiers for %zu items", what, i, m->size(), n);
+        if (tcb != nullptr && tcb->size() != n) return fail("T2/I3: %s %zu has %u TCB entries for %zu items", what, i, tcb->size(), n);
+        for (std::size_t k = 0; k < len(m); ++k) {
+            const fb::Modifier* x = m->Get(u(k));
+            if (!in_enum(x->curve(), fb::Curve::MAX) || (x->flags() & ~fb::KeyFlags::ANY) != fb::KeyFlags::NONE) {
+                return fail("E1: %s %zu has an unknown modifier", what, i);
+            }
+        }
+        for (std::size_t k = 0; k < len(tcb); ++k) {
+            const fb::Tcb* x = tcb->Get(u(k));
+            if (!finite(x->tension()) || !finite(x->continuity()) || !finite(x->bias())) {
+                return fail("I5: %s %zu has a TCB parameter that is not finite", what, i);
+            }
+        }
+        return true;
+    }
+
+    bool timelines() {
+        for (std::size_t i = 0; i < len(d_.timelines()); ++i) {
+            const fb::Timeline* t = d_.timelines()->Get(u(i));
+            const auto* ticks = t->ticks();
+            if (ticks->size() == 0) return fail("T1: timeline %zu has no ticks", i);
+            for (fbs::uoffset_t k = 0; k < ticks->size(); ++k) {
+                if (ticks->Get(k) > 2147483647U) return fail("T1: timeline %zu has a tick of 2^31 or more", i);
+                if (k > 0 && ticks->Get(k) <= ticks->Get(k - 1)) return fail("T1: timeline %zu has ticks that do not increase", i);
+            }
+            if (!modifiers(t->modifiers(), t->tcb(), ticks->size(), "timeline", i)) return false;
+        }
+        return true;
+    }
+
+    bool interpolators() {
+        const std::size_t strings = len(d_.strings());
+        for (std::size_t i = 0; i < len(d_.interpolators()); ++i) {
+            const fb::Interpolator* ip = d_.interpolators()->Get(u(i));
+            const fb::InterpolatorKind kind = ip->kind();
+            if (!in_enum(kind, fb::InterpolatorKind::MAX)) return fail("E1: interpolator %zu has an unknown kind", i);
+            if (ip->key_count() == 0 || ip->keys_per_tick() == 0) return fail("I1: interpolator %zu has no keys", i);
+            if (ip->key_count() > 0x7fffffffU) return fail("I1: interpolator %zu has too many keys", i);
+            const std::uint64_t items = std::uint64_t{ip->key_count()} * stride(kind);
+            if (string_keys(kind)) {
+                if (len(ip->strings()) != items || ip->values() != nullptr) {
+                    return fail("I2: interpolator %zu does not have %llu string keys", i, static_cast<unsigned long long>(items));
+                }
+                for (fbs::uoffset_t s = 0; s < ip->strings()->size(); ++s) {
+                    if (ip->strings()->Get(s) >= strings) return fail("I2: interpolator %zu names a string that does not exist", i);
+                }
+            } else {
+                if (len(ip->values()) != items || ip->strings() != nullptr) {
+                    return fail("I2: interpolator %zu does not have %llu values", i, static_cast<unsigned long long>(items));
+                }
+                for (fbs::uoffset_t v = 0; v < ip->values()->size(); ++v) {
+                    if (!finite(ip->values()->Get(v))) return fail("I5: interpolator %zu has a value that is not finite", i);
+                }
+                if (kind == fb::InterpolatorKind::QuatRot) {
+                    const auto* v = ip->values();
+                    for (fbs::uoffset_t q = 0; q + 3 < v->size(); q += 4) {
+                        if (!unit(v->Get(q), v->Get(q + 1), v->Get(q + 2), v->Get(q + 3))) {
+                            return fail("interpolator %zu has a quaternion that is not a unit one", i);
+                        }
+                    }
+                }
+            }
+            if (!modifiers(ip->modifiers(), ip->tcb(), ip->key_count(), "interpolator", i)) return false;
+            if (ip->spins() != nullptr && ip->spins()->size() != ip->key_count()) {
+                return fail("I3: interpolator %zu has spins for a different number of keys", i);
+            }
+            // I5 says "present exactly for", but the compiler leaves the defaults
+            // (axis 0 0 1, direction 0 1 0) unwritten: absent is accepted and means the default.
+            if ((ip->axis() != nullptr && kind != fb::InterpolatorKind::AxisRot) ||
+                (ip->direction() != nullptr && kind != fb::InterpolatorKind::Pos)) {
+                return fail("I5: interpolator %zu has an axis or direction that its kind does not have", i);
+            }
+            if (!finite(ip->axis()) || !finite(ip->direction()) || !unit(ip->axis()) || !unit(ip->direction())) {
+                return fail("I5: interpolator %zu has an axis or direction that is not a finite unit vector", i);
+            }
+            if (!in_enum(ip->color_component(), fb::ColorComponent::MAX) || !in_enum(ip->trail_type(), fb::TrailType::MAX)) {
+                return fail("E1: interpolator %zu has an unknown colour component or trail type", i);
+            }
+        }
+        return true;
+    }
+
+    bool animations() {
+        const std::size_t n = len(d_.animations());
+        for (std::size_t i = 0; i < n; ++i) {
+            const fb::Animation* a = d_.animations()->Get(u(i));
+            if (std::uint64_t{i} + a->descendant_count() >= n) return fail("A1: animation %zu has a subtree past the end", i);
+            if (a->parent() >= 0) {
+                const auto p = static_cast<std::size_t>(a->parent());
+                if (p >= i) return fail("A1: animation %zu does not come after its parent", i);
+                const fb::Animation* pa = d_.animations()->Get(u(p));
+                if (std::uint64_t{i} + a->descendant_count() > std::uint64_t{p} + pa->descendant_count()) {
+                    return fail("A1: animation %zu lies outside its parent's subtree", i);
+                }
+            } else if (a->parent() != -1) {
+                return fail("A1: animation %zu has a negative parent", i);
+            }
+            if (a->target() < -1 || (a->target() >= 0 && static_cast<std::size_t>(a->target()) >= len(d_.targets()))) {
+                return fail("A2: animation %zu names a target that does not exist", i);
+            }
+            if (a->timeline() < -1 || (a->timeline() >= 0 && static_cast<std::size_t>(a->timeline()) >= len(d_.timelines()))) {
+                return fail("A2: animation %zu names a timeline that does not exist", i);
+            }
+            if (std::uint64_t{a->first_interpolator()} + a->interpolator_count() > len(d_.interpolators())) {
+                return fail("A2: animation %zu names interpolators that do not exist", i);
+            }
+            if (a->interpolator_count() > 0 && a->timeline() < 0) return fail("A2: animation %zu has interpolators but no timeline", i);
+            if (a->loop() > 0x7fffffffU || a->delay() > 0x7fffffffU || a->current_tick() > 0x7fffffffU ||
+                a->accel_time() > 0x7fffffffU || a->decel_time() > 0x7fffffffU) {
+                return fail("animation %zu has a time of 2^31 ticks or more", i);
+            }
+            if (a->timeline() >= 0) {
+                const std::uint64_t ticks = d_.timelines()->Get(u(static_cast<std::size_t>(a->timeline())))->ticks()->size();
+                for (std::uint32_t k = 0; k < a->interpolator_count(); ++k) {
+                    const fb::Interpolator* ip = d_.interpolators()->Get(a->first_interpolator() + k);
+                    const bool ok = ip->keys_per_tick() == 1 ? ip->key_count() <= ticks
+                                                             : ip->key_count() == ticks * ip->keys_per_tick();
+                    if (!ok) return fail("I4: animation %zu has an interpolator whose keys do not fit its timeline", i);
+                }
+            }
+            if (a->instance_of() >= 0) {
+                const auto src = static_cast<std::size_t>(a->instance_of());
+                if (src >= n || src == i) return fail("A3: animation %zu is an instance of an animation that does not exist", i);
+                const fb::Animation* s = d_.animations()->Get(u(src));
+                if (s->instance_of() != -1) return fail("A3: animation %zu is an instance of an instance", i);
+                if (s->timeline() != a->timeline() || s->first_interpolator() != a->first_interpolator() ||
+                    s->interpolator_count() != a->interpolator_count()) {
+                    return fail("A3: animation %zu is an instance that does not share its source's keys", i);
+                }
+            } else if (a->instance_of() < -1) {
+                return fail("A3: animation %zu has a negative instance_of", i);
+            }
+        }
+        // child_count, counted by walking each node's children (A1) without allocating:
+        // children of i start at i + 1, each skipping its own subtree.
+        for (std::size_t i = 0; i < n; ++i) {
+            const fb::Animation* a = d_.animations()->Get(u(i));
+            std::size_t c = i + 1;
+            const std::size_t end = i + 1 + a->descendant_count();
+            std::uint32_t count = 0;
+            while (c < end) {
+                const fb::Animation* ch = d_.animations()->Get(u(c));
+                if (ch->parent() != static_cast<std::int32_t>(i)) return fail("A1: animation %zu is not a child of %zu", c, i);
+                ++count;
+                c += 1 + ch->descendant_count();
+            }
+            if (c != end || count != a->child_count()) return fail("A1: animation %zu has a wrong child count", i);
+            if (a->parent() == -1) {
+                // Top-level subtrees tile [0, n): checked by the walk over roots below.
+            }
+        }
+        std::size_t r = 0;
+        while (r < n) {
+            const fb::Animation* a = d_.animations()->Get(u(r));
+            if (a->parent() != -1) return fail("A1: animation %zu is not top-level where a subtree ends", r);
+            r += 1 + a->descendant_count();
+        }
+        return true;
+    }
+
+    bool reference(fb::RefKind kind, std::int32_t target, const char* what, std::size_t s, std::size_t i) {
+        std::size_t size = 0;
+        switch (kind) {
+            case fb::RefKind::None:
+                return target == -1 || fail("S1: sensor %zu %s %zu has a target index but no target kind", s, what, i);
+            case fb::RefKind::Animation: size = len(d_.animations()); break;
+            case fb::RefKind::Sensor: size = len(d_.sensors()); break;
+            case fb::RefKind::Target: size = len(d_.targets()); break;
+            default: return fail("E1: sensor %zu %s %zu has an unknown target kind", s, what, i);
+        }
+        if (target < 0 || static_cast<std::size_t>(target) >= size) {
+            return fail("S1: sensor %zu %s %zu names a target that does not exist", s, what, i);
+        }
+        return true;
+    }
+
+    bool sensors() {
+        for (std::size_t i = 0; i < len(d_.sensors()); ++i) {
+            const fb::Sensor* s = d_.sensors()->Get(u(i));
+            if (s->delay() > 0x7fffffffU) return fail("sensor %zu has a delay of 2^31 ticks or more", i);
+            for (std::size_t c = 0; c < len(s->conditions()); ++c) {
+                const fb::Condition* x = s->conditions()->Get(u(c));
+                if (!in_enum(x->event(), fb::Event::MAX)) return fail("E1: sensor %zu condition %zu has an unknown event", i, c);
+                if (!reference(x->target_kind(), x->target(), "condition", i, c)) return false;
+            }
+            for (std::size_t a = 0; a < len(s->actions()); ++a) {
+                const fb::Action* x = s->actions()->Get(u(a));
+                // An unknown action type is allowed: players ignore it (E1).
+                if (x->delay() > 0x7fffffffU || x->value_delay() > 0x7fffffffU) {
+                    return fail("sensor %zu action %zu has a delay of 2^31 ticks or more", i, a);
+                }
+                if (!reference(x->target_kind(), x->target(), "action", i, a)) return false;
+            }
+        }
+        return true;
+    }
+
+    const fb::Document& d_;
+    Error* e_;
+};
+
+bool set(Error* e, ErrorCode code, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
+bool set(Error* e, ErrorCode code, const char* fmt, ...) {
+    if (e != nullptr) {
+        e->code = code;
+        va_list args;
+        va_start(args, fmt);
+        std::vsnprintf(e->message, sizeof e->message, fmt, args);
+        va_end(args);
+    }
+    return false;
+}
+
+}  // namespace
+
+const char* to_string(ErrorCode code) {
+    switch (code) {
+        case ErrorCode::ok: return "ok";
+        case ErrorCode::too_small: return "too_small";
+        case ErrorCode::too_large: return "too_large";
+        case ErrorCode::bad_identifier: return "bad_identifier";
+        case ErrorCode::unsupported_version: return "unsupported_version";
+        case ErrorCode::malformed: return "malformed";
+        case ErrorCode::invariant: return "invariant";
+        case ErrorCode::out_of_memory: return "out_of_memory";
+    }
+    return "unknown";
+}
+
+std::optional<Program> Program::open(const std::uint8_t* data, std::size_t size, Error* error) {
+    using flatbuffers::soffset_t;  // FLATBUFFERS_MIN_BUFFER_SIZE names them unqualified
+    using flatbuffers::uoffset_t;
+    if (error != nullptr) *error = Error{};
+    if (data == nullptr || size < FLATBUFFERS_MIN_BUFFER_SIZE) {
+        set(error, ErrorCode::too_small, "not an .hsfa file: %zu bytes", data == nullptr ? std::size_t{0} : size);
+        return std::nullopt;
+    }
+    if (size >= FLATBUFFERS_MAX_BUFFER_SIZE) {
+        set(error, ErrorCode::too_large, "not playable: %zu bytes (the limit is 2 GiB)", size);
+        return std::nullopt;
+    }
+    if (!fb::DocumentBufferHasIdentifier(data)) {
+        set(error, ErrorCode::bad_identifier, "not an .hsfa file: its identifier is not 'HSFA'");
+        return std::nullopt;
+    }
+    Program p;
+    if (reinterpret_cast<std::uintptr_t>(data) % 8 != 0) {
+        p.copy_.reset(new (std::nothrow) std::uint8_t[size]);
+        if (!p.copy_) {
+            set(error, ErrorCode::out_of_memory, "out of memory copying %zu bytes to aligned storage", size);
+            return std::nullopt;
+        }
+        std::memcpy(p.copy_.get(), data, size);
+        data = p.copy_.get();
+    }
+    // The version is read before the full verification so that a newer major
+    // gets its own message: the root table and its first field are checked by
+    // hand here (the verifier would refuse a file whose layout changed).
+    {
+        fbs::Verifier::Options shallow;
+        shallow.max_depth = 2;
+        shallow.max_tables = 2;
+        fbs::Verifier v(data, size, shallow);
+        std::uint32_t root_offset = 0;
+        std::memcpy(&root_offset, data, sizeof root_offset);
+        if (root_offset >= 8 && root_offset <= size - 4) {
+            const auto* root = reinterpret_cast<const fbs::Table*>(data + root_offset);
+            if (root->VerifyTableStart(v) &&
+                root->VerifyField<fb::FormatVersion>(v, fb::Document::VT_FORMAT_VERSION, 2)) {
+                const auto* fv = root->GetStruct<const fb::FormatVersion*>(fb::Document::VT_FORMAT_VERSION);
+                if (fv != nullptr && fv->major() != known_major) {
+                    set(error, ErrorCode::unsupported_version,
+                        "format version %u.%u is not playable: this runtime plays %u.x (the file is %s)", fv->major(),
+                        fv->minor(), known_major, fv->major() > known_major ? "newer" : "older");
+                    return std::nullopt;
+                }
+            }
+        }
+    }
+    fbs::Verifier::Options limits;
+    limits.max_depth = 16;  // the schema nests 4 deep
+    limits.max_tables = static_cast<fbs::uoffset_t>(size / 4 + 1);
+    fbs::Verifier verifier(data, size, limits);
+    if (!fb::VerifyDocumentBuffer(verifier)) {
+        set(error, ErrorCode::malformed, "not a valid .hsfa file: the FlatBuffers verifier refuses it");
+        return std::nullopt;
+    }
+    const fb::Document* doc = fb::GetDocument(data);
+    const fb::FormatVersion* fv = doc->format_version();
+    if (fv->major() != known_major) {
+        set(error, ErrorCode::unsupported_version, "format version %u.%u is not playable: this runtime plays %u.x",
+            fv->major(), fv->minor(), known_major);
+        return std::nullopt;
+    }
+    if (!Invariants(*doc, error).check()) return std::nullopt;
+    p.doc_ = doc;
+    p.minor_ = fv->minor();
+    return p;
+}
+
+std::uint32_t Program::ticks_per_second() const { return doc_->ticks_per_second(); }
+std::uint32_t Program::target_count() const { return static_cast<std::uint32_t>(len(doc_->targets())); }
+std::uint32_t Program::animation_count() const { return static_cast<std::uint32_t>(len(doc_->animations())); }
+std::uint32_t Program::sensor_count() const { return static_cast<std::uint32_t>(len(doc_->sensors())); }
+
+std::size_t Program::target_path(std::uint32_t target, char* out, std::size_t capacity) const {
+    if (target >= target_count()) {
+        if (capacity > 0) out[0] = '\0';
+        return 0;
+    }
+    const fb::Target* t = doc_->targets()->Get(target);
+    const char* prefix = "";
+    switch (t->kind()) {
+        case fb::TargetKind::Spath: prefix = "SPATH:"; break;
+        case fb::TargetKind::Tid: prefix = "TID:"; break;
+        case fb::TargetKind::Hkey: prefix = "HKEY:"; break;
+        case fb::TargetKind::None: prefix = "TOB:"; break;
+    }
+    const char* body = t->kind() == fb::TargetKind::None ? (t->name() != nullptr ? t->name()->c_str() : "")
+                                                         : (t->descriptor() != nullptr ? t->descriptor()->c_str() : "");
+    const char* role = "";
+    switch (t->camera()) {
+        case fb::CameraRole::None: break;
+        case fb::CameraRole::Position: role = "/POSITION"; break;
+        case fb::CameraRole::Target: role = "/TARGET"; break;
+        case fb::CameraRole::TargetFree: role = "/TARGETFREE"; break;
+        case fb::CameraRole::PositionFree: role = "/POSITIONFREE"; break;
+        case fb::CameraRole::PositionTarget: role = "/POSITIONTARGET"; break;
+        case fb::CameraRole::Camera: role = "/CAMERA"; break;
+    }
+    const int n = std::snprintf(out, capacity, "%s%s%s", prefix, body, role);
+    return n < 0 ? 0 : static_cast<std::size_t>(n);
+}
+
+std::string_view Program::animation_name(std::uint32_t animation) const {
+    if (animation >= animation_count()) return {};
+    const fbs::String* s = doc_->animations()->Get(animation)->name();
+    return s == nullptr ? std::string_view() : std::string_view(s->c_str(), s->size());
+}
+
+std::int32_t Program::find_animation(std::string_view name) const {
+    for (std::uint32_t i = 0; i < animation_count(); ++i) {
+        if (animation_name(i) == name) return static_cast<std::int32_t>(i);
+    }
+    return -1;
+}
+
+std::string_view Program::string(std::uint32_t index) const {
+    if (index >= len(doc_->strings())) return {};
+    const fbs::String* s = doc_->strings()->Get(index);
+    return std::string_view(s->c_str(), s->size());
+}
+
+}  // namespace hsfanim::rt

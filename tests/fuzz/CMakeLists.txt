@@ -1,0 +1,56 @@
+# Fuzz targets (reliability.md §7 C, practices.md item 10).
+#
+# Each target is one file, tests/fuzz/<name>.cpp, defining LLVMFuzzerTestOneInput.
+# With HSFANIM_FUZZ_WITH_LIBFUZZER=ON (clang; the `fuzz` preset) it links
+# libFuzzer; otherwise it links replay_main.cpp and is an ordinary program.
+# Either way a ctest test `fuzz.<name>` replays the seeds and past crashers.
+#
+# Adding a target is one line:
+#   hsfanim_fuzz_target(fuzz_compile LIBS hsfanim::lower SEEDS ${xml_seeds})
+
+set(HSFANIM_FUZZ_DICT ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim.dict)
+set(HSFANIM_FUZZ_REGRESS ${CMAKE_CURRENT_SOURCE_DIR}/regress)
+# libFuzzer's engine flag; AFL++ takes the same one through afl-clang-fast++.
+set(HSFANIM_FUZZ_ENGINE_FLAGS "-fsanitize=fuzzer" CACHE STRING "Link flags of the fuzzing engine")
+# Builds every target: `cmake --build --preset fuzz` builds only this.
+add_custom_target(fuzz-targets)
+
+# hsfanim_fuzz_target(NAME [LIBS lib...] [SEEDS dir-or-file...])
+# SEEDS are replayed (only *.xml from directories); regress/<NAME>/ always is.
+function(hsfanim_fuzz_target name)
+  cmake_parse_arguments(F "" "" "LIBS;SEEDS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+  hsfanim_warnings(${name})
+  if(HSFANIM_FUZZ_WITH_LIBFUZZER)
+    separate_arguments(engine UNIX_COMMAND "${HSFANIM_FUZZ_ENGINE_FLAGS}")
+    target_compile_options(${name} PRIVATE ${engine})
+    target_link_options(${name} PRIVATE ${engine})
+    # -runs=0: execute every input of the given directories once, mutate nothing.
+    set(replay -runs=0 ${F_SEEDS})
+    if(EXISTS ${HSFANIM_FUZZ_REGRESS}/${name})
+      list(APPEND replay ${HSFANIM_FUZZ_REGRESS}/${name})
+    endif()
+  else()
+    target_sources(${name} PRIVATE replay_main.cpp)
+    set(replay --suffix=.xml ${F_SEEDS})
+    if(EXISTS ${HSFANIM_FUZZ_REGRESS}/${name})
+      list(APPEND replay --suffix= ${HSFANIM_FUZZ_REGRESS}/${name})
+    endif()
+  endif()
+  add_test(NAME fuzz.${name} COMMAND ${name} ${replay})
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 300)
+  add_dependencies(fuzz-targets ${name})
+  set_property(GLOBAL APPEND PROPERTY HSFANIM_FUZZ_TARGETS ${name})
+endfunction()
+
+set(xml_seeds ${PROJECT_SOURCE_DIR}/corpus/valid ${PROJECT_SOURCE_DIR}/corpus/invalid)
+
+hsfanim_fuzz_target(fuzz_lint LIBS hsfanim::check nlohmann_json::nlohmann_json SEEDS ${xml_seeds})
+hsfanim_fuzz_target(fuzz_item_parser LIBS hsfanim::model SEEDS ${xml_seeds})
+
+# The list of targets, for .ci/fuzz-smoke: one name per line.
+get_property(targets GLOBAL PROPERTY HSFANIM_FUZZ_TARGETS)
+list(JOIN targets "\n" targets_text)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/targets.txt "${targets_text}\n")

@@ -1,0 +1,33 @@
+# Hostile XML through `hsfanim lint` (reliability.md §7 A): one driver,
+# hostile_lint.cpp, one ctest test per group of cases. Inputs are generated
+# at test time under the build tree; nothing big is committed.
+find_package(ZLIB REQUIRED)
+find_program(STRACE strace)
+
+add_executable(hostile_lint hostile_lint.cpp)
+target_link_libraries(hostile_lint PRIVATE ZLIB::ZLIB Threads::Threads)
+hsfanim_warnings(hostile_lint)
+
+set(hostile_flags "")
+if(HSFANIM_SANITIZE)
+  list(APPEND hostile_flags --sanitized)  # scaled time and RSS bars
+endif()
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  list(APPEND hostile_flags --unoptimized)  # the bars are for optimised builds
+endif()
+if(STRACE)
+  list(APPEND hostile_flags --strace ${STRACE})
+endif()
+
+foreach(group xxe entities gzip depth size_cap many_errors big_lines numbers locale hygiene exit_codes strace)
+  add_test(NAME hostile.${group}
+           COMMAND hostile_lint $<TARGET_FILE:hsfanim> ${CMAKE_CURRENT_BINARY_DIR}/work ${group} ${hostile_flags})
+  set_tests_properties(hostile.${group} PROPERTIES LABELS hostile SKIP_RETURN_CODE 77 TIMEOUT 120)
+endforeach()
+
+# Product bugs these tests found (the cases marked KNOWN_BUG in hostile_lint.cpp), as expected
+# failures: the test passes while each still reproduces and fails once one is fixed, so that the
+# fixed case is moved to its group.
+add_test(NAME hostile.known_bugs
+         COMMAND hostile_lint $<TARGET_FILE:hsfanim> ${CMAKE_CURRENT_BINARY_DIR}/work known_bugs ${hostile_flags})
+set_tests_properties(hostile.known_bugs PROPERTIES LABELS "hostile;known_bug" TIMEOUT 60)

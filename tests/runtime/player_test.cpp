@@ -1,0 +1,267 @@
+// runtime-min playback (runtime-min/include/hsfanim/rt/player.h): documents
+// compiled in memory, expected values worked out by hand.
+#include "hsfanim/rt/player.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <initializer_list>
+#include <string>
+
+#include "rt_compile.h"
+
+namespace rt = hsfanim::rt;
+using doctest::Approx;
+using rt_test::Played;
+using rt_test::z_degrees;
+
+namespace {
+
+std::string doc(const std::string& body, const std::string& root = "TicksPerSecond=\"10\"") {
+    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Animdef " + root + ">\n" + body + "</Animdef>\n";
+}
+
+std::string pos_anim(const std::string& attrs, const std::string& timeline, const std::string& keys) {
+    return "<Animation Name=\"a\" Target=\"SPATH:MODEL/box\" " + attrs + "><Timeline>" + timeline +
+           "</Timeline><PosInterpolator Name=\"p\">" + keys + "</PosInterpolator></Animation>\n";
+}
+
+double x_at(Played& p, double tick) {
+    p->seek(tick);
+    return p->target(0).translation.x;
+}
+
+}  // namespace
+
+TEST_CASE("rt: the specification's example, 3 angles on 4 ticks: 180 degrees at tick 8 and after") {
+    Played p(doc("<Animation Name=\"a\" Target=\"SPATH:MODEL/door\"><Timeline>0 2 8 12</Timeline>"
+                 "<AxisRotInterpolator Name=\"r\">0 90 180</AxisRotInterpolator></Animation>\n"));
+    p->seek(2);
+    CHECK(z_degrees(p->target(0).rotation) == Approx(90).epsilon(1e-4));
+    p->seek(5);  // halfway from 90 to 180
+    CHECK(z_degrees(p->target(0).rotation) == Approx(135).epsilon(1e-4));
+    for (double t : {8.0, 10.0, 12.0, 30.0}) {
+        p->seek(t);
+        CHECK(rt::angle_degrees(p->target(0).rotation) == Approx(180).epsilon(1e-4));
+    }
+}
+
+TEST_CASE("rt: the specification's example, 8 angles on 4 ticks: 40 degrees at tick 2, 20 at tick 1") {
+    Played p(doc("<Animation Name=\"a\" Target=\"SPATH:MODEL/door\"><Timeline>0 2 8 12</Timeline>"
+                 "<AxisRotInterpolator Name=\"r\">0 20 40 60 80 100 120 140</AxisRotInterpolator></Animation>\n"));
+    p->seek(1);
+    CHECK(z_degrees(p->target(0).rotation) == Approx(20).epsilon(1e-4));
+    p->seek(2);
+    CHECK(z_degrees(p->target(0).rotation) == Approx(40).epsilon(1e-4));
+    p->seek(5);  // key 3 (60) sits at position 1.5, tick 5
+    CHECK(z_degrees(p->target(0).rotation) == Approx(60).epsilon(1e-4));
+    p->seek(14);  // key 7 at position 3.5: 12 + 0.5 * 4
+    CHECK(z_degrees(p->target(0).rotation) == Approx(140).epsilon(1e-4));
+    CHECK(p->animation(0).finished);
+}
+
+TEST_CASE("rt: advance in seconds equals seek in ticks") {
+    Played p(doc(pos_anim("", "0 10", "[0 0 0] [10 0 0]")));
+    for (int i = 0; i < 30; ++i) p->advance(0.01);  // 0.3 s = 3 ticks
+    CHECK(p->target(0).translation.x == Approx(3));
+    CHECK(p->tick() == Approx(3));
+    CHECK((p->target(0).changed & rt::changed_translation) != 0);
+}
+
+TEST_CASE("rt: Hermite b through two keys is linear, through three has the 6.6 tangents") {
+    Played two(doc(pos_anim("", "0 10", "[b 0 0 0] [b 10 0 0]")));
+    CHECK(x_at(two, 3) == Approx(3));
+    CHECK(x_at(two, 7) == Approx(7));
+    // Keys 0, 10, 30 at ticks 0, 10, 20: 4.375 at tick 5 (maths_test).
+    Played three(doc(pos_anim("", "0 10 20", "[b 0 0 0] [b 10 0 0] [b 30 0 0]")));
+    CHECK(x_at(three, 5) == Approx(4.375));
+    // t with 0 0 0 is the same curve.
+    Played tcb(doc(pos_anim("", "0 10 20", "[t 0 0 0] [t 10 0 0] [t 30 0 0]")));
+    CHECK(x_at(tcb, 5) == Approx(4.375));
+    // Tension 1 everywhere: smoothstep on each segment, 1.5625 at tick 2.5.
+    Played tight(doc(pos_anim("", "0 10 20", "[[t 1 0 0] 0 0 0] [[t 1 0 0] 10 0 0] [[t 1 0 0] 30 0 0]")));
+    CHECK(x_at(tight, 2.5) == Approx(1.5625));
+}
+
+TEST_CASE("rt: discrete switches exactly at the next key; ease eases") {
+    Played d(doc(pos_anim("", "0 10", "[d 0 0 0] [10 0 0]")));
+    CHECK(x_at(d, 9.9) == Approx(0));
+    CHECK(x_at(d, 10) == Approx(10));
+    Played e(doc(pos_anim("", "0 10", "[ea 0 0 0] [10 0 0]")));
+    CHECK(x_at(e, 5) == Approx(5));
+    CHECK(x_at(e, 2.5) == Approx(1.2505).epsilon(1e-4));  // 10 E(0.25)
+}
+
+TEST_CASE("rt: hold keys") {
+    // * keeps the previous key's value: 0 -> 10 over 0..10, held 10..20, then to 20 at 30.
+    Played p(doc(pos_anim("", "0 10 20 30", "[0 0 0] [10 0 0] * [20 0 0]")));
+    CHECK(x_at(p, 15) == Approx(10));
+    CHECK(x_at(p, 25) == Approx(15));
+}
+
+TEST_CASE("rt: delay, the document's delay and current tick") {
+    Played p(doc(pos_anim("Delay=\"5\"", "0 10", "[0 0 0] [10 0 0]")));
+    CHECK(x_at(p, 5) == Approx(0));
+    CHECK(x_at(p, 10) == Approx(5));
+    CHECK(x_at(p, 15) == Approx(10));
+    Played q(doc(pos_anim("Delay=\"5\"", "0 10", "[0 0 0] [10 0 0]"), "TicksPerSecond=\"10\" Delay=\"2\""));
+    CHECK(x_at(q, 12) == Approx(5));
+    Played c(doc(pos_anim("CurrentTick=\"4\"", "0 10", "[0 0 0] [10 0 0]")));
+    CHECK(x_at(c, 0) == Approx(4));
+    CHECK(x_at(c, 3) == Approx(7));
+}
+
+TEST_CASE("rt: loop forever, N times, ping-pong") {
+    Played l(doc(pos_anim("Loop=\"1\"", "0 10", "[0 0 0] [10 0 0]")));
+    CHECK(x_at(l, 15) == Approx(5));
+    CHECK(x_at(l, 1003) == Approx(3));
+    Played n(doc(pos_anim("Loop=\"3\"", "0 10", "[0 0 0] [10 0 0]")));
+    CHECK(x_at(n, 24) == Approx(4));
+    CHECK(x_at(n, 35) == Approx(10));
+    CHECK(n->animation(0).finished);
+    Played r(doc(pos_anim("RLoop=\"1\"", "0 10", "[0 0 0] [10 0 0]")));
+    CHECK(x_at(r, 4) == Approx(4));
+    CHECK(x_at(r, 13) == Approx(7));  // on the way back
+    CHECK(x_at(r, 25) == Approx(0));
+    CHECK(r->animation(0).finished);
+}
+
+TEST_CASE("rt: quaternion keys slerp; Active 0 waits") {
+    Played q(doc("<Animation Name=\"a\" Target=\"SPATH:MODEL/box\"><Timeline>0 10</Timeline>"
+                 "<QuatRotInterpolator Name=\"q\">[0 0 0 1] [0 0 0.7071068 0.7071068]</QuatRotInterpolator>"
+                 "</Animation>\n"));
+    q->seek(5);
+    CHECK(q->target(0).rotation.z == Approx(0.3826834));
+    CHECK(q->target(0).rotation.w == Approx(0.9238795));
+    Played w(doc(pos_anim("Active=\"0\"", "0 10", "[0 0 0] [10 0 0]")));
+    CHECK(x_at(w, 5) == Approx(0));
+    CHECK(!w->animation(0).running);
+    w->activate(0);
+    w->advance_ticks(4);
+    CHECK(w->target(0).translation.x == Approx(4));
+    w->deactivate(0);
+    w->advance_ticks(4);
+    CHECK(w->target(0).translation.x == Approx(4));
+    w->activate(0);
+    w->advance_ticks(1);
+    CHECK(w->target(0).translation.x == Approx(5));
+    w->restart(0);
+    w->advance_ticks(2);
+    CHECK(w->target(0).translation.x == Approx(2));
+    w->reset(0);
+    CHECK(w->target(0).translation.x == Approx(0));
+}
+
+TEST_CASE("rt: a sensor click starts an animation") {
+    Played p(doc("<TargetObject Name=\"door\" Path=\"SPATH:MODEL/door\"/>\n" +
+                 std::string("<Animation Name=\"open\" Target=\"TOB:door\" Active=\"0\"><Timeline>0 10</Timeline>"
+                             "<PosInterpolator Name=\"p\">[0 0 0] [10 0 0]</PosInterpolator></Animation>\n"
+                             "<Sensor Name=\"s\"><Condition Target=\"TOB:door\" Event=\"ONLCLICK\"/>"
+                             "<Action Target=\"ANIM:open\" Type=\"ACTIVATE\"/>"
+                             "<Action Type=\"INFOTEXT\" Value=\"opening\"/></Sensor>\n")));
+    p->advance_ticks(5);
+    CHECK(p->target(0).translation.x == Approx(0));
+    p->post(rt::InputEvent::click, 0);
+    REQUIRE(p->actions().size() == 1);
+    CHECK(std::strcmp(p->actions()[0].type_name, "INFOTEXT") == 0);
+    CHECK(std::strcmp(p->actions()[0].value, "opening") == 0);
+    CHECK(p->actions()[0].tick == Approx(5));
+    p->advance_ticks(3);
+    CHECK(p->target(0).translation.x == Approx(3));
+    // A mouse enter is not a click.
+    p->post(rt::InputEvent::mouse_enter, 0);
+    CHECK(p->actions().size() == 1);
+}
+
+TEST_CASE("rt: ONANIMFINISHED chains animations; action delays") {
+    Played p(doc(pos_anim("", "0 10", "[0 0 0] [10 0 0]") +
+                 "<Animation Name=\"b\" Target=\"SPATH:MODEL/lid\" Active=\"0\"><Timeline>0 10</Timeline>"
+                 "<PosInterpolator Name=\"p\">[0 0 0] [0 10 0]</PosInterpolator></Animation>\n"
+                 "<Sensor Name=\"chain\"><Condition Target=\"ANIM:a\" Event=\"ONANIMFINISHED\"/>"
+                 "<Action Target=\"ANIM:b\" Type=\"ACTIVATE\"/>"
+                 "<Action Type=\"DOACTION\" Value=\"done\" Delay=\"3\"/></Sensor>\n"));
+    p->seek(15);
+    CHECK(p->animation(0).finished);
+    CHECK(p->target(1).translation.y == Approx(5));  // b started at tick 10
+    REQUIRE(p->actions().size() == 1);
+    CHECK(std::strcmp(p->actions()[0].type_name, "DOACTION") == 0);
+    CHECK(p->actions()[0].tick == Approx(13));
+    p->seek(25);
+    CHECK(p->target(1).translation.y == Approx(10));
+    CHECK(p->animation(1).finished);
+}
+
+TEST_CASE("rt: level conditions and Invert") {
+    Played p(doc(pos_anim("Loop=\"1\"", "0 10", "[0 0 0] [10 0 0]") +
+                 "<Sensor Name=\"stop\"><Condition Target=\"SPATH:MODEL/box\" Event=\"ONLCLICK\"/>"
+                 "<Condition Target=\"ANIM:a\" Event=\"ONANIMRUNNING\"/>"
+                 "<Action Target=\"ANIM:a\" Type=\"DEACTIVATE\"/></Sensor>\n"
+                 "<Sensor Name=\"go\"><Condition Target=\"SPATH:MODEL/box\" Event=\"ONLCLICK\"/>"
+                 "<Condition Target=\"ANIM:a\" Event=\"ONANIMRUNNING\" Invert=\"1\"/>"
+                 "<Action Target=\"ANIM:a\" Type=\"CONTINUE\"/></Sensor>\n"));
+    p->advance_ticks(3);
+    p->post(rt::InputEvent::click, 0);  // stops (the "go" sensor sees it stopped only on the next click)
+    p->advance_ticks(4);
+    CHECK(p->target(0).translation.x == Approx(3));
+    p->post(rt::InputEvent::click, 0);  // continues
+    p->advance_ticks(2);
+    CHECK(p->target(0).translation.x == Approx(5));
+}
+
+TEST_CASE("rt: step interpolators hold key k on [t_k, t_k+1]") {
+    Played p(doc("<Animation Name=\"sw\"><Timeline>0 10 20</Timeline>"
+                 "<SegSwitchInterpolator Name=\"s\">\"SPATH:MODEL/a\" \"SPATH:MODEL/b\" \"SPATH:MODEL/c\"</SegSwitchInterpolator>"
+                 "</Animation>\n"));
+    auto shown = [&](double t) {
+        p->seek(t);
+        return std::string(p.program->string(p->animation(0).seg_switch));
+    };
+    CHECK(shown(0) == "SPATH:MODEL/a");
+    CHECK(shown(10) == "SPATH:MODEL/a");
+    CHECK(shown(10.5) == "SPATH:MODEL/b");
+    CHECK(shown(19.5) == "SPATH:MODEL/b");
+    CHECK(shown(20) == "SPATH:MODEL/c");  // finished at its end: the last key (player.cpp)
+    CHECK(shown(21) == "SPATH:MODEL/c");
+}
+
+TEST_CASE("rt: colour, scale and morph") {
+    Played p(doc("<Animation Name=\"a\" Target=\"SPATH:MODEL/box\"><Timeline>0 10</Timeline>"
+                 "<ColorInterpolator Name=\"c\" GeomType=\"faces\">[0 0 0] [1 0.5 0]</ColorInterpolator>"
+                 "<ScaleInterpolator Name=\"s\">[1 1 1] [3 1 1]</ScaleInterpolator>"
+                 "<VertexMorphInterpolator Name=\"m\">\"SPATH:0\" \"SPATH:1\"</VertexMorphInterpolator>"
+                 "</Animation>\n"));
+    p->seek(5);
+    const rt::TargetState& t = p->target(0);
+    REQUIRE(p->colors(t).size() == 1);
+    CHECK(p->colors(t)[0].rgb.x == Approx(0.5));
+    CHECK(p->colors(t)[0].rgb.y == Approx(0.25));
+    CHECK(t.scale.x == Approx(2));
+    CHECK(std::string(p.program->string(t.vertex_morph.from)) == "SPATH:0");
+    CHECK(std::string(p.program->string(t.vertex_morph.to)) == "SPATH:1");
+    CHECK(t.vertex_morph.weight == Approx(0.5));
+}
+
+TEST_CASE("rt: trail points per integer tick, minus the pivot") {
+    Played p(doc("<TargetObject Name=\"b\" Path=\"SPATH:MODEL/box\" Pivot=\"1 0 0\"/>\n"
+                 "<Animation Name=\"a\" Target=\"TOB:b\"><Timeline>0 4</Timeline>"
+                 "<TrailInterpolator Name=\"t\" Type=\"full\">[0 0 0] [4 0 0]</TrailInterpolator></Animation>\n"));
+    p->seek(2);
+    const rt::TargetState& t = p->target(0);
+    REQUIRE(p->trails(t).size() == 1);
+    const rt::TrailState& tr = p->trails(t)[0];
+    CHECK(tr.first == 0);
+    CHECK(tr.last == 5);  // ticks 0..4
+    CHECK(p->trail_point(tr, 3).x == Approx(2));  // 3 - pivot 1
+    CHECK(t.translation.x == Approx(0));          // a trail does not move its target
+}
+
+TEST_CASE("rt: axis rotation about the pivot, composed matrix") {
+    Played p(doc("<TargetObject Name=\"d\" Path=\"SPATH:MODEL/door\" Pivot=\"1 0 0\"/>\n"
+                 "<Animation Name=\"a\" Target=\"TOB:d\"><Timeline>0 10</Timeline>"
+                 "<AxisRotInterpolator Name=\"r\">0 90</AxisRotInterpolator></Animation>\n"));
+    p->seek(10);
+    const rt::Vec3 v = rt::transform(p->target(0).matrix, {2, 0, 0});
+    CHECK(v.x == Approx(1));
+    CHECK(v.y == Approx(1));
+}
