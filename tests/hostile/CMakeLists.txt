@@ -28,6 +28,6 @@ endforeach()
 # Product bugs these tests found (the cases marked KNOWN_BUG in hostile_lint.cpp), as expected
 # failures: the test passes while each still reproduces and fails once one is fixed, so that the
 # fixed case is moved to its group.
-add_test(NAME hostile.known_bugs
-         COMMAND hostile_lint $<TARGET_FILE:hsfanim> ${CMAKE_CURRENT_BINARY_DIR}/work known_bugs ${hostile_flags})
-set_tests_properties(hostile.known_bugs PROPERTIES LABELS "hostile;known_bug" TIMEOUT 60)
+add_test(NAME hostile.regressions
+         COMMAND hostile_lint $<TARGET_FILE:hsfanim> ${CMAKE_CURRENT_BINARY_DIR}/work regressions ${hostile_flags})
+set_tests_properties(hostile.regressions PROPERTIES LABELS "hostile" TIMEOUT 60)

@@ -15,7 +15,7 @@
 // small driver's pages at exec: an upper bound).
 //
 // A case marked KNOWN_BUG documents a product bug the test found: it is an
-// expected failure (group known_bugs), and it fails the test once it passes,
+// expected failure, and it fails the test once it passes (then it moves to the regressions group),
 // so that it is then moved to its group.
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -661,13 +661,9 @@ std::vector<Case> number_cases() {
     cases.back().bytes = doc("0 0 0", "[l 0 0 0] [l 1 1 1]", "0");
     cases.back().bytes.replace(cases.back().bytes.find("0 10"), 4, "0 2147483648");
     cases.back().expect = {"[TICK_RANGE]"};
-    // 1e-400 is a finite double for XSD (it reads as 0); the item parser takes from_chars'
-    // underflow report for "out of range". reliability.md §7 A.10: the same value as XSD's reading.
+    // 1e-400 is a finite double for XSD (it reads as 0): the same value as XSD's reading
+    // (reliability.md §7 A.10). Once a known bug: from_chars reports underflow as out of range.
     Case tiny{"tiny_1e-400", doc("1e-400 0 0", "[l 1e-400 0 0] [l 1 1 1]", "0"), {}, 0, {}, {"error:"}};
-    tiny.known_bug = true;
-    tiny.note =
-        "1e-400 refused as NUMBER_INVALID (out of range): lex_number in validator/src/model/"
-        "item_parser.cpp treats from_chars' underflow (result_out_of_range) like overflow";
     cases.push_back(tiny);
     return cases;
 }
@@ -681,19 +677,13 @@ int group_numbers() {
 }
 
 // Bugs these tests found: expected failures until fixed.
-int group_known_bugs() {
+// Bugs these tests found, now fixed: ordinary cases that keep them fixed.
+int group_regressions() {
     std::vector<Case> bugs;
-    for (Case& c : number_cases()) {
-        if (c.known_bug) bugs.push_back(std::move(c));
-    }
     // "<!DOCTYPE" inside a comment before the real DOCTYPE: the diagnostic must still point at
     // line 2, where the declaration is.
     Case dc = doctype_case("doctype_after_comment_naming_it", "");
     dc.bytes = "<!-- no <!DOCTYPE here -->\n<!DOCTYPE Animdef>\n<Animdef/>\n";  // no XML declaration
-    dc.known_bug = true;
-    dc.note =
-        "XML_DOCTYPE points at the first \"<!DOCTYPE\" of the text (a comment here), not at the "
-        "declaration: Reader::doctype in validator/src/model/xml_reader.cpp uses text_.find";
     bugs.push_back(dc);
     // JSON and SARIF copy U+0080..U+009F raw (valid JSON, but C2 9B is CSI to a terminal that
     // shows the report); the text renderer escapes them.
@@ -704,12 +694,9 @@ int group_known_bugs() {
                {"--format=" + format},
                1,
                {"SCHEMA_INVALID"}};
-        c.known_bug = true;
-        c.note = "raw C1 bytes in " + format + " output: validator/src/diag/render_" + format +
-                 ".cpp should escape U+0080..U+009F as \\u0080..\\u009f (still valid JSON)";
         bugs.push_back(c);
     }
-    return run_group("known_bugs", std::move(bugs));
+    return run_group("regressions", std::move(bugs));
 }
 
 int group_locale() {
@@ -772,7 +759,7 @@ int group_hygiene() {
 
     // An input path with ESC (and a C1 control) in it.
     const fs::path dir = g_work / "hygiene";
-    // (JSON and SARIF with a C1 control in the path: see known_bugs.)
+    // (JSON and SARIF with a C1 control: see regressions.)
     const fs::path esc = dir / ("esc_\x1b[31mred\x1b[0m_\xC2\x9B.xml");
     write_file(esc, kDecl + "<Animdef>\n<Sensor Active=\"2\"/>\n</Animdef>\n");
     const fs::path esc_only = dir / ("esc_\x1b[31mred\x1b[0m.xml");
@@ -937,7 +924,7 @@ int main(int argc, char** argv) {
         {"many_errors", group_many_errors},
         {"big_lines", group_big_lines},
         {"numbers", group_numbers},
-        {"known_bugs", group_known_bugs},
+        {"regressions", group_regressions},
         {"locale", group_locale},
         {"hygiene", group_hygiene},
         {"exit_codes", group_exit_codes},

@@ -4,6 +4,8 @@
 
 #include "hsfanim/diag/render.h"
 
+#include "json_text.h"
+
 namespace hsfanim::diag {
 namespace {
 
@@ -69,7 +71,7 @@ std::string render_json(std::span<const FileReport> files) {
     report["files"] = std::move(list);
     // File names and messages quote the input, which may not be UTF-8; the
     // default handler would throw on such bytes, so they become U+FFFD.
-    std::string out = report.dump(2, ' ', false, Json::error_handler_t::replace);
+    std::string out = escape_c1(report.dump(2, ' ', false, Json::error_handler_t::replace));
     out += '\n';
     return out;
 }

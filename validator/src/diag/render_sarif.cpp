@@ -8,6 +8,8 @@
 
 #include "hsfanim/diag/render.h"
 
+#include "json_text.h"
+
 namespace hsfanim::diag {
 namespace {
 
@@ -184,7 +186,7 @@ std::string render_sarif(std::span<const FileReport> files, std::string_view too
     log["$schema"] = kSarifSchema;
     log["version"] = "2.1.0";
     log["runs"] = Json::array({std::move(run)});
-    std::string out = log.dump(2, ' ', false, Json::error_handler_t::replace);
+    std::string out = escape_c1(log.dump(2, ' ', false, Json::error_handler_t::replace));
     out += '\n';
     return out;
 }

@@ -97,7 +97,15 @@ Lexed lex_number(std::string_view t) {
     double v = 0;
     const auto [ptr, ec] = std::from_chars(num.data(), num.data() + num.size(), v);
     if (ec == std::errc::result_out_of_range) {
-        r.status = NumStatus::out_of_range;
+        // from_chars says the same for underflow as for overflow; XSD reads a
+        // tiny value (1e-400) as 0, so only an overflow is out of range.
+        const std::size_t e = num.find_first_of("eE");
+        if (e == std::string_view::npos || e + 1 >= num.size() || num[e + 1] != '-') {
+            r.status = NumStatus::out_of_range;
+            return r;
+        }
+        r.status = NumStatus::ok;
+        r.value = num.front() == '-' ? -0.0 : 0.0;
         return r;
     }
     if (ec != std::errc{} || ptr != num.data() + num.size()) return r;

@@ -674,7 +674,10 @@ void Reader::end() {
 }
 
 void Reader::doctype() {
-    const std::size_t at = text_.find("<!DOCTYPE");
+    // The callback runs just after the declaration's name: the nearest
+    // "<!DOCTYPE" before the parser's position is the declaration itself (an
+    // earlier one may sit in a comment).
+    const std::size_t at = text_.rfind("<!DOCTYPE", consumed());
     sink_.report(Code::XML_DOCTYPE, loc(at == std::string_view::npos ? consumed() : static_cast<Offset>(at)));
     stop();
 }
