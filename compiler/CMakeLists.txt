@@ -25,6 +25,7 @@ add_executable(hsfanim
   tool/explain.cpp
   tool/atomic_file.cpp
   tool/compile.cpp
+  tool/read_bytes.cpp
   tool/dump.cpp
   tool/play.cpp)
 target_include_directories(hsfanim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)

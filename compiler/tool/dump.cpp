@@ -35,6 +35,7 @@
 #include "hsfanim/lower/lower.h"
 #include "hsfanim/model/load.h"
 #include "options.h"
+#include "read_bytes.h"
 #include "report.h"
 
 namespace hsfanim::tool {
@@ -67,40 +68,6 @@ std::vector<OptionSpec> specs() {
 }
 
 // ---- reading ---------------------------------------------------------------------------------
-
-// Reads the whole file (or standard input); nullopt and `err` on failure. The
-// vector's storage comes from operator new, aligned for every scalar of the
-// format (the verifier checks alignment relative to the buffer start, so the
-// start itself must be aligned: reliability.md §3.3).
-std::optional<std::vector<std::uint8_t>> read_bytes(const std::string& path, std::size_t max,
-                                                    std::string& err) {
-    std::ifstream file;
-    std::istream* in = &std::cin;
-    if (path != "-") {
-        file.open(path, std::ios::binary);
-        if (!file) {
-            err = std::strerror(errno);
-            return std::nullopt;
-        }
-        in = &file;
-    }
-    std::vector<std::uint8_t> out;
-    std::array<char, 65536> chunk{};
-    while (*in) {
-        in->read(chunk.data(), chunk.size());
-        const auto n = static_cast<std::size_t>(in->gcount());
-        if (out.size() + n > max) {
-            err = "larger than the limit of " + std::to_string(max) + " bytes";
-            return std::nullopt;
-        }
-        out.insert(out.end(), chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(n));
-    }
-    if (in->bad()) {
-        err = "read error";
-        return std::nullopt;
-    }
-    return out;
-}
 
 bool has_identifier(const std::vector<std::uint8_t>& b) {
     return b.size() >= 8 && std::memcmp(b.data() + 4, fb::DocumentIdentifier(), 4) == 0;

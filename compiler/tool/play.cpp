@@ -27,6 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "read_bytes.h"
 #include "hsfanim/check/check.h"
 #include "hsfanim/check/resolve.h"
 #include "hsfanim/diag/render.h"
@@ -72,35 +73,6 @@ std::vector<OptionSpec> specs() {
         {"format", 0, true, "FORMAT", "json (default) or table"},
         {"max-file-size", 0, true, "BYTES", "refuse inputs larger than BYTES (default 268435456)"},
     };
-}
-
-std::optional<std::vector<std::uint8_t>> read_bytes(const std::string& path, std::size_t max, std::string& err) {
-    std::ifstream file;
-    std::istream* in = &std::cin;
-    if (path != "-") {
-        file.open(path, std::ios::binary);
-        if (!file) {
-            err = std::strerror(errno);
-            return std::nullopt;
-        }
-        in = &file;
-    }
-    std::vector<std::uint8_t> out;
-    std::array<char, 65536> chunk{};
-    while (*in) {
-        in->read(chunk.data(), chunk.size());
-        const auto n = static_cast<std::size_t>(in->gcount());
-        if (out.size() + n > max) {
-            err = "larger than the limit of " + std::to_string(max) + " bytes";
-            return std::nullopt;
-        }
-        out.insert(out.end(), chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(n));
-    }
-    if (in->bad()) {
-        err = "read error";
-        return std::nullopt;
-    }
-    return out;
 }
 
 // An .xml input: lint's pipeline with default options, then lowering (as compile and dump).
