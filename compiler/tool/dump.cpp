@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "front_end.h"
 #include "hsfanim/check/check.h"
 #include "hsfanim/check/resolve.h"
 #include "hsfanim/diag/render.h"
@@ -704,32 +705,6 @@ int refuse(const std::string& file, const std::string& why) {
     return exit_input;
 }
 
-// An .xml input: lint's pipeline with default options, then lowering.
-std::optional<std::vector<std::uint8_t>> compile_xml(const std::string& file,
-                                                     std::vector<std::uint8_t>&& bytes, int& status) {
-    ReportOptions report;
-    std::vector<FileResult> results;
-    results.emplace_back(file, report.sink);
-    FileResult& r = results.back();
-    std::optional<std::vector<std::uint8_t>> out;
-    const model::LoadOptions load;
-    if (model::initialize(load, r.sink)) {
-        const std::string text(bytes.begin(), bytes.end());
-        if (auto doc = model::load(text, file == "-" ? "<stdin>" : file, load, r.sink)) {
-            (void)check::check(*doc, check::CheckOptions{}, r.sink);
-            if (!r.sink.has_errors()) {
-                out = lower::lower(*doc, check::resolve(*doc), lower::LowerOptions{}, r.sink);
-            }
-        }
-    }
-    r.sink.finish();
-    status = exit_status(results);
-    if (!out) {
-        print_report(std::cerr, results, report);
-        if (status == exit_ok) status = exit_input;
-    }
-    return out;
-}
 
 }  // namespace
 

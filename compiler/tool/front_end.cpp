@@ -5,6 +5,8 @@
 #include <iostream>
 
 #include "commands.h"
+#include "hsfanim/check/resolve.h"
+#include "hsfanim/lower/lower.h"
 #include "parallel.h"
 
 namespace hsfanim::tool {
@@ -66,6 +68,32 @@ std::optional<model::Document> lint_file(const std::string& path, const FrontEnd
         r.sink.report(diag::Code::INTERNAL_ERROR, {}, {e.what()});
         return std::nullopt;
     }
+}
+
+std::optional<std::vector<std::uint8_t>> compile_xml(const std::string& file,
+                                                     std::vector<std::uint8_t>&& bytes, int& status) {
+    ReportOptions report;
+    std::vector<FileResult> results;
+    results.emplace_back(file, report.sink);
+    FileResult& r = results.back();
+    std::optional<std::vector<std::uint8_t>> out;
+    const model::LoadOptions load;
+    if (model::initialize(load, r.sink)) {
+        const std::string text(bytes.begin(), bytes.end());
+        if (auto doc = model::load(text, file == "-" ? "<stdin>" : file, load, r.sink)) {
+            (void)check::check(*doc, check::CheckOptions{}, r.sink);
+            if (!r.sink.has_errors()) {
+                out = lower::lower(*doc, check::resolve(*doc), lower::LowerOptions{}, r.sink);
+            }
+        }
+    }
+    r.sink.finish();
+    status = exit_status(results);
+    if (!out) {
+        print_report(std::cerr, results, report);
+        if (status == exit_ok) status = exit_input;
+    }
+    return out;
 }
 
 Progress::Progress(std::size_t total, const char* verb, bool quiet)

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +43,13 @@ struct FrontEnd {
 /// Never throws: an exception becomes INTERNAL_ERROR.
 [[nodiscard]] std::optional<model::Document> lint_file(const std::string& path, const FrontEnd& front,
                                                        FileResult& result);
+
+/// For commands that also take an .xml where they expect a .hsfa (dump,
+/// play): lint's pipeline with default options on `bytes`, then lowering.
+/// Returns the compiled bytes; otherwise prints the diagnostics to stderr and
+/// sets `status` to the exit status (1 when nothing else applies).
+[[nodiscard]] std::optional<std::vector<std::uint8_t>> compile_xml(const std::string& file,
+                                                                   std::vector<std::uint8_t>&& bytes, int& status);
 
 /// "[n/total] VERBing" on stderr, when stderr is a terminal and there are more
 /// than 20 files; thread-safe.
