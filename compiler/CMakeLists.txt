@@ -11,7 +11,7 @@ add_library(hsfanim_lower STATIC
   src/lower/emit.cpp)
 add_library(hsfanim::lower ALIAS hsfanim_lower)
 target_include_directories(hsfanim_lower PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(hsfanim_lower PUBLIC hsfanim::check PRIVATE hsfanim::schema_fbs)
+target_link_libraries(hsfanim_lower PUBLIC hsfanim::check PRIVATE hsfanim::schema_fbs hsfanim::rt)
 hsfanim_warnings(hsfanim_lower)
 
 # The one program. Each subcommand is a thin file of its own in tool/.

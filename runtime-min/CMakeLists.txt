@@ -2,6 +2,7 @@
 # schema header and the flatbuffers headers only (no flatbuffers library),
 # builds without exceptions and RTTI; tests/runtime checks its symbols.
 add_library(hsfanim_rt STATIC
+  src/integrity.cpp
   src/program.cpp
   src/clock.cpp
   src/curves.cpp

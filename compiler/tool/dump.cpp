@@ -1,12 +1,11 @@
 // hsfanim dump: a compiled .hsfa file as canonical JSON (the golden form of
 // the corpus tests), after checking that it is one.
 //
-// The input is trusted in nothing. In order: a size cap, an aligned copy, the
-// file identifier, flatbuffers::Verifier with limits taken from the buffer's
-// own size, then the format's semantic invariants (schema/hsfanim.fbs, the
-// "Invariants" block) — indices in range, ticks increasing, vector lengths,
-// enum values, finite floats — so that printing never reads out of bounds and
-// a bad file is refused with its reason (exit 1) rather than printed.
+// The input is trusted in nothing: after a size cap it is opened exactly as a
+// player opens it (rt::Program::open: identifier, integrity trailer,
+// FlatBuffers verifier, the format's invariants), so that printing never
+// reads out of bounds and a bad file is refused with the runtime's reason
+// (exit 1) rather than printed.
 //
 // The JSON has every field of the schema, in schema order, defaults included;
 // absent vectors print as [], absent strings as "", absent structs as their
@@ -17,13 +16,10 @@
 #include <array>
 #include <cctype>
 #include <charconv>
-#include <cmath>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -34,6 +30,8 @@
 #include "hsfanim/diag/render.h"
 #include "hsfanim/fb/hsfanim_generated.h"
 #include "hsfanim/lower/lower.h"
+#include "hsfanim/rt/integrity.h"
+#include "hsfanim/rt/program.h"
 #include "hsfanim/model/load.h"
 #include "options.h"
 #include "read_bytes.h"
@@ -74,324 +72,12 @@ bool has_identifier(const std::vector<std::uint8_t>& b) {
     return b.size() >= 8 && std::memcmp(b.data() + 4, fb::DocumentIdentifier(), 4) == 0;
 }
 
-// ---- verification ------------------------------------------------------------------------------
+// ---- verification: rt::Program::open, the runtime's own -------------------------------------
 
 template <class V>
 std::size_t len(const V* v) {
     return v == nullptr ? 0 : v->size();
 }
-
-bool finite(float f) {
-    return std::isfinite(f);
-}
-bool finite(const fb::Vec3* v) {
-    return v == nullptr || (finite(v->x()) && finite(v->y()) && finite(v->z()));
-}
-
-std::uint32_t stride(fb::InterpolatorKind k) {
-    switch (k) {
-        case fb::InterpolatorKind::Pos:
-        case fb::InterpolatorKind::Trail:
-        case fb::InterpolatorKind::Scale:
-        case fb::InterpolatorKind::Color:
-            return 3;
-        case fb::InterpolatorKind::QuatRot:
-            return 4;
-        case fb::InterpolatorKind::AxisRot:
-            return 1;
-        case fb::InterpolatorKind::Matrix:
-            return 16;
-        case fb::InterpolatorKind::InstanceCreate:
-            return 3;
-        case fb::InterpolatorKind::SegSwitch:
-        case fb::InterpolatorKind::AttSwitch:
-        case fb::InterpolatorKind::SegMove:
-        case fb::InterpolatorKind::VertexMorph:
-        case fb::InterpolatorKind::ColorMorph:
-            return 1;
-    }
-    return 0;
-}
-
-bool string_keys(fb::InterpolatorKind k) {
-    switch (k) {
-        case fb::InterpolatorKind::SegSwitch:
-        case fb::InterpolatorKind::AttSwitch:
-        case fb::InterpolatorKind::SegMove:
-        case fb::InterpolatorKind::VertexMorph:
-        case fb::InterpolatorKind::ColorMorph:
-        case fb::InterpolatorKind::InstanceCreate:
-            return true;
-        default:
-            return false;
-    }
-}
-
-bool unit(float x, float y, float z, float w) {
-    const double l = std::sqrt(double{x} * x + double{y} * y + double{z} * z + double{w} * w);
-    return std::fabs(l - 1) <= 1e-5;
-}
-
-template <class E>
-bool in_enum(E e, E max) {
-    return static_cast<unsigned>(e) <= static_cast<unsigned>(max);
-}
-
-// The semantic invariants of the format (the schema's "Invariants" block).
-// Returns the first one broken.
-class Semantics {
-public:
-    explicit Semantics(const fb::Document& d) : d_(d) {}
-
-    std::optional<std::string> check() {
-        if (!document() || !targets() || !timelines() || !interpolators() || !animations() || !sensors()) {
-            return error_;
-        }
-        return std::nullopt;
-    }
-
-private:
-    bool fail(std::string what) {
-        error_ = std::move(what);
-        return false;
-    }
-
-    bool document() {
-        const fb::FormatVersion* v = d_.format_version();
-        if (v->major() != lower::format_major) {
-            return fail("format version " + std::to_string(v->major()) + "." + std::to_string(v->minor()) +
-                        " is not one this hsfanim reads (" + std::to_string(lower::format_major) + ".x)");
-        }
-        if (d_.ticks_per_second() == 0) return fail("ticks_per_second is 0");
-        return true;
-    }
-
-    bool targets() {
-        for (std::size_t i = 0; i < len(d_.targets()); ++i) {
-            const fb::Target* t = d_.targets()->Get(static_cast<fbs::uoffset_t>(i));
-            const std::string at = "target " + std::to_string(i);
-            if (!in_enum(t->kind(), fb::TargetKind::MAX) || !in_enum(t->camera(), fb::CameraRole::MAX)) {
-                return fail(at + " has an unknown kind or camera role");
-            }
-            if (!finite(t->pivot()) || !finite(t->scale()))
-                return fail(at + " has a value that is not finite");
-            if (const fb::Quat* q = t->rotation(); q != nullptr && !unit(q->x(), q->y(), q->z(), q->w())) {
-                return fail(at + " has a rotation that is not a unit quaternion");
-            }
-            for (std::size_t s = 0; s < len(t->sub_targets()); ++s) {
-                if (!in_enum(t->sub_targets()->Get(static_cast<fbs::uoffset_t>(s))->type(),
-                             fb::SubTargetType::MAX)) {
-                    return fail(at + " has a sub-target of unknown type");
-                }
-            }
-        }
-        return true;
-    }
-
-    bool modifiers(const fbs::Vector<const fb::Modifier*>* m, const fbs::Vector<const fb::Tcb*>* tcb,
-                   std::size_t n, const std::string& at) {
-        if (m != nullptr && m->size() != n)
-            return fail(at + " has " + std::to_string(m->size()) + " modifiers for " + std::to_string(n) +
-                        " items");
-        if (tcb != nullptr && tcb->size() != n)
-            return fail(at + " has " + std::to_string(tcb->size()) + " TCB parameters for " +
-                        std::to_string(n) + " items");
-        for (std::size_t i = 0; i < len(m); ++i) {
-            const fb::Modifier* x = m->Get(static_cast<fbs::uoffset_t>(i));
-            if (!in_enum(x->curve(), fb::Curve::MAX) ||
-                (x->flags() & ~fb::KeyFlags::ANY) != fb::KeyFlags::NONE) {
-                return fail(at + " has an unknown modifier");
-            }
-        }
-        for (std::size_t i = 0; i < len(tcb); ++i) {
-            const fb::Tcb* x = tcb->Get(static_cast<fbs::uoffset_t>(i));
-            if (!finite(x->tension()) || !finite(x->continuity()) || !finite(x->bias())) {
-                return fail(at + " has a TCB parameter that is not finite");
-            }
-        }
-        return true;
-    }
-
-    bool timelines() {
-        for (std::size_t i = 0; i < len(d_.timelines()); ++i) {
-            const fb::Timeline* t = d_.timelines()->Get(static_cast<fbs::uoffset_t>(i));
-            const std::string at = "timeline " + std::to_string(i);
-            const auto* ticks = t->ticks();
-            if (ticks->size() == 0) return fail(at + " has no ticks");
-            for (fbs::uoffset_t k = 0; k < ticks->size(); ++k) {
-                if (ticks->Get(k) > 2147483647U) return fail(at + " has a tick above 2^31");
-                if (k > 0 && ticks->Get(k) <= ticks->Get(k - 1))
-                    return fail(at + " has ticks that do not increase");
-            }
-            if (!modifiers(t->modifiers(), t->tcb(), ticks->size(), at)) return false;
-        }
-        return true;
-    }
-
-    bool interpolators() {
-        const std::size_t strings = len(d_.strings());
-        for (std::size_t i = 0; i < len(d_.interpolators()); ++i) {
-            const fb::Interpolator* ip = d_.interpolators()->Get(static_cast<fbs::uoffset_t>(i));
-            const std::string at = "interpolator " + std::to_string(i);
-            const fb::InterpolatorKind kind = ip->kind();
-            if (!in_enum(kind, fb::InterpolatorKind::MAX)) return fail(at + " has an unknown kind");
-            if (ip->key_count() == 0 || ip->keys_per_tick() == 0) return fail(at + " has no keys");
-            const std::uint64_t items = std::uint64_t{ip->key_count()} * stride(kind);
-            if (string_keys(kind)) {
-                if (len(ip->strings()) != items || ip->values() != nullptr) {
-                    return fail(at + " does not have " + std::to_string(items) + " string keys");
-                }
-                for (fbs::uoffset_t s = 0; s < ip->strings()->size(); ++s) {
-                    if (ip->strings()->Get(s) >= strings)
-                        return fail(at + " names a string that does not exist");
-                }
-            } else {
-                if (len(ip->values()) != items || ip->strings() != nullptr) {
-                    return fail(at + " does not have " + std::to_string(items) + " values");
-                }
-                for (fbs::uoffset_t v = 0; v < ip->values()->size(); ++v) {
-                    if (!finite(ip->values()->Get(v))) return fail(at + " has a value that is not finite");
-                }
-                if (kind == fb::InterpolatorKind::QuatRot) {
-                    for (fbs::uoffset_t q = 0; q + 3 < ip->values()->size(); q += 4) {
-                        const auto* v = ip->values();
-                        if (!unit(v->Get(q), v->Get(q + 1), v->Get(q + 2), v->Get(q + 3))) {
-                            return fail(at + " has a quaternion that is not a unit one");
-                        }
-                    }
-                }
-            }
-            if (!modifiers(ip->modifiers(), ip->tcb(), ip->key_count(), at)) return false;
-            if (ip->spins() != nullptr && ip->spins()->size() != ip->key_count()) {
-                return fail(at + " has spins for a different number of keys");
-            }
-            if ((ip->axis() != nullptr && kind != fb::InterpolatorKind::AxisRot) ||
-                (ip->direction() != nullptr && kind != fb::InterpolatorKind::Pos)) {
-                return fail(at + " has an axis or direction that its kind does not have");
-            }
-            for (const fb::Vec3* v : {ip->axis(), ip->direction()}) {
-                if (v != nullptr && !unit(v->x(), v->y(), v->z(), 0))
-                    return fail(at + " has an axis that is not a unit one");
-            }
-            if (!finite(ip->axis()) || !finite(ip->direction()))
-                return fail(at + " has a vector that is not finite");
-            if (!in_enum(ip->color_component(), fb::ColorComponent::MAX) ||
-                !in_enum(ip->trail_type(), fb::TrailType::MAX)) {
-                return fail(at + " has an unknown colour component or trail type");
-            }
-        }
-        return true;
-    }
-
-    bool animations() {
-        const std::size_t n = len(d_.animations());
-        std::vector<std::uint32_t> children(n, 0);
-        for (std::size_t i = 0; i < n; ++i) {
-            const fb::Animation* a = d_.animations()->Get(static_cast<fbs::uoffset_t>(i));
-            const std::string at = "animation " + std::to_string(i);
-            if (std::uint64_t{i} + a->descendant_count() >= n)
-                return fail(at + " has a subtree past the end");
-            if (a->parent() >= 0) {
-                const auto p = static_cast<std::size_t>(a->parent());
-                if (p >= i) return fail(at + " does not come after its parent");
-                const fb::Animation* pa = d_.animations()->Get(static_cast<fbs::uoffset_t>(p));
-                if (std::uint64_t{i} + a->descendant_count() > std::uint64_t{p} + pa->descendant_count()) {
-                    return fail(at + " lies outside its parent's subtree");
-                }
-                ++children[p];
-            } else if (a->parent() != -1) {
-                return fail(at + " has a negative parent");
-            }
-            if (a->target() < -1 ||
-                (a->target() >= 0 && static_cast<std::size_t>(a->target()) >= len(d_.targets()))) {
-                return fail(at + " names a target that does not exist");
-            }
-            if (a->timeline() < -1 ||
-                (a->timeline() >= 0 && static_cast<std::size_t>(a->timeline()) >= len(d_.timelines()))) {
-                return fail(at + " names a timeline that does not exist");
-            }
-            if (std::uint64_t{a->first_interpolator()} + a->interpolator_count() > len(d_.interpolators())) {
-                return fail(at + " names interpolators that do not exist");
-            }
-            if (a->interpolator_count() > 0 && a->timeline() < 0)
-                return fail(at + " has interpolators but no timeline");
-            if (a->timeline() >= 0) {
-                const std::uint64_t ticks =
-                    d_.timelines()->Get(static_cast<fbs::uoffset_t>(a->timeline()))->ticks()->size();
-                for (std::uint32_t k = 0; k < a->interpolator_count(); ++k) {
-                    const fb::Interpolator* ip = d_.interpolators()->Get(a->first_interpolator() + k);
-                    const bool ok = ip->keys_per_tick() == 1 ? ip->key_count() <= ticks
-                                                             : ip->key_count() == ticks * ip->keys_per_tick();
-                    if (!ok) return fail(at + " has an interpolator whose keys do not fit its timeline");
-                }
-            }
-            if (a->instance_of() >= 0) {
-                const auto src = static_cast<std::size_t>(a->instance_of());
-                if (src >= n || src == i)
-                    return fail(at + " is an instance of an animation that does not exist");
-                const fb::Animation* s = d_.animations()->Get(static_cast<fbs::uoffset_t>(src));
-                if (s->instance_of() != -1) return fail(at + " is an instance of an instance");
-                if (s->timeline() != a->timeline() || s->first_interpolator() != a->first_interpolator() ||
-                    s->interpolator_count() != a->interpolator_count()) {
-                    return fail(at + " is an instance that does not share its source's keys");
-                }
-            } else if (a->instance_of() < -1) {
-                return fail(at + " has a negative instance_of");
-            }
-        }
-        for (std::size_t i = 0; i < n; ++i) {
-            if (d_.animations()->Get(static_cast<fbs::uoffset_t>(i))->child_count() != children[i]) {
-                return fail("animation " + std::to_string(i) + " has a wrong child count");
-            }
-        }
-        return true;
-    }
-
-    bool reference(fb::RefKind kind, std::int32_t target, const std::string& at) {
-        std::size_t size = 0;
-        switch (kind) {
-            case fb::RefKind::None:
-                return target == -1 || fail(at + " has a target index but no target kind");
-            case fb::RefKind::Animation:
-                size = len(d_.animations());
-                break;
-            case fb::RefKind::Sensor:
-                size = len(d_.sensors());
-                break;
-            case fb::RefKind::Target:
-                size = len(d_.targets());
-                break;
-            default:
-                return fail(at + " has an unknown target kind");
-        }
-        if (target < 0 || static_cast<std::size_t>(target) >= size)
-            return fail(at + " names a target that does not exist");
-        return true;
-    }
-
-    bool sensors() {
-        for (std::size_t i = 0; i < len(d_.sensors()); ++i) {
-            const fb::Sensor* s = d_.sensors()->Get(static_cast<fbs::uoffset_t>(i));
-            const std::string at = "sensor " + std::to_string(i);
-            for (std::size_t c = 0; c < len(s->conditions()); ++c) {
-                const fb::Condition* x = s->conditions()->Get(static_cast<fbs::uoffset_t>(c));
-                const std::string cat = at + " condition " + std::to_string(c);
-                if (!in_enum(x->event(), fb::Event::MAX)) return fail(cat + " has an unknown event");
-                if (!reference(x->target_kind(), x->target(), cat)) return false;
-            }
-            for (std::size_t a = 0; a < len(s->actions()); ++a) {
-                const fb::Action* x = s->actions()->Get(static_cast<fbs::uoffset_t>(a));
-                // An unknown action type is allowed: players ignore it (schema, E1).
-                if (!reference(x->target_kind(), x->target(), at + " action " + std::to_string(a)))
-                    return false;
-            }
-        }
-        return true;
-    }
-
-    const fb::Document& d_;
-    std::string error_;
-};
 
 // ---- JSON -----------------------------------------------------------------------------------------
 
@@ -747,19 +433,16 @@ int run_dump(int argc, char** argv) {
         if (!compiled) return status;
         bytes = std::move(compiled);
     }
-    // Limits from the buffer itself: in a tree every table takes at least 4
-    // bytes of its own, so more visits than size/4 mean shared (DAG) offsets,
-    // which the compiler never writes; the schema nests 6 deep.
-    fbs::Verifier::Options limits;
-    limits.max_depth = 16;
-    limits.max_tables = static_cast<fbs::uoffset_t>(bytes->size() / 4 + 1);
-    fbs::Verifier verifier(bytes->data(), bytes->size(), limits);
-    if (!fb::VerifyDocumentBuffer(verifier)) {
-        return refuse(file, "not a valid .hsfa file (the FlatBuffers verifier rejects it)");
-    }
-    const fb::Document* doc = fb::GetDocument(bytes->data());
-    if (auto broken = Semantics(*doc).check()) return refuse(file, "not a valid .hsfa file: " + *broken);
-    render(std::cout, to_json(*doc), 0);
+    rt::Error error;
+    const auto program = rt::Program::open(bytes->data(), bytes->size(), &error);
+    if (!program) return refuse(file, error.message);
+    json j = to_json(program->document());
+    // The trailer (rt/integrity.h) is not part of the FlatBuffer; its
+    // checksum is printed so that a golden pins the exact bytes.
+    const std::size_t payload = bytes->size() - rt::trailer_size;
+    json trailer = {{"payload_bytes", payload}, {"crc32c", rt::crc32c(bytes->data(), payload)}};
+    j.push_back({"trailer", std::move(trailer)});
+    render(std::cout, j, 0);
     std::cout << '\n';
     return exit_ok;
 }

@@ -14,6 +14,7 @@
 #include <new>
 
 #include "hsfanim/fb/hsfanim_generated.h"
+#include "hsfanim/rt/integrity.h"
 #include "hsfanim/rt/program.h"
 
 namespace hsfanim::rt {
@@ -332,6 +333,8 @@ const char* to_string(ErrorCode code) {
         case ErrorCode::too_small: return "too_small";
         case ErrorCode::too_large: return "too_large";
         case ErrorCode::bad_identifier: return "bad_identifier";
+        case ErrorCode::truncated: return "truncated";
+        case ErrorCode::damaged: return "damaged";
         case ErrorCode::unsupported_version: return "unsupported_version";
         case ErrorCode::malformed: return "malformed";
         case ErrorCode::invariant: return "invariant";
@@ -344,7 +347,7 @@ std::optional<Program> Program::open(const std::uint8_t* data, std::size_t size,
     using flatbuffers::soffset_t;  // FLATBUFFERS_MIN_BUFFER_SIZE names them unqualified
     using flatbuffers::uoffset_t;
     if (error != nullptr) *error = Error{};
-    if (data == nullptr || size < FLATBUFFERS_MIN_BUFFER_SIZE) {
+    if (data == nullptr || size < FLATBUFFERS_MIN_BUFFER_SIZE + trailer_size) {
         set(error, ErrorCode::too_small, "not an .hsfa file: %zu bytes", data == nullptr ? std::size_t{0} : size);
         return std::nullopt;
     }
@@ -356,6 +359,18 @@ std::optional<Program> Program::open(const std::uint8_t* data, std::size_t size,
         set(error, ErrorCode::bad_identifier, "not an .hsfa file: its identifier is not 'HSFA'");
         return std::nullopt;
     }
+    switch (check_trailer(data, size)) {
+        case TrailerCheck::ok: break;
+        case TrailerCheck::missing:
+            set(error, ErrorCode::truncated,
+                "not a complete .hsfa file: its integrity trailer is missing (the file was cut short, "
+                "extended, or written by something other than hsfanim compile)");
+            return std::nullopt;
+        case TrailerCheck::damaged:
+            set(error, ErrorCode::damaged, "the .hsfa file is damaged: its checksum does not match its bytes");
+            return std::nullopt;
+    }
+    size -= trailer_size;  // from here on, the FlatBuffer only
     Program p;
     if (reinterpret_cast<std::uintptr_t>(data) % 8 != 0) {
         p.copy_.reset(new (std::nothrow) std::uint8_t[size]);

@@ -103,7 +103,9 @@ hsfanim_cli_test(dump_no_input EXIT 2 MATCH "needs exactly one input file" ARGS 
 hsfanim_cli_test(dump_xml EXIT 0 MATCH "\"ticks\": \\[0, 10\\]" ARGS dump data/ok.xml)
 hsfanim_cli_test(dump_invalid_xml EXIT 1 MATCH "TICK_NOT_INCREASING" ARGS dump data/bad_ticks.xml)
 hsfanim_cli_test(dump_garbage EXIT 1 MATCH "not_hsfa.bin: not an .hsfa file \\(its identifier is" ARGS dump data/not_hsfa.bin)
-hsfanim_cli_test(dump_corrupt EXIT 1 MATCH "corrupt.hsfa: not a valid .hsfa file \\(the FlatBuffers verifier rejects it\\)" ARGS dump data/corrupt.hsfa)
+hsfanim_cli_test(dump_corrupt EXIT 1 MATCH "corrupt.hsfa: not a valid .hsfa file: the FlatBuffers verifier refuses it" ARGS dump data/corrupt.hsfa)
+hsfanim_cli_test(dump_damaged EXIT 1 MATCH "damaged.hsfa: the .hsfa file is damaged: its checksum does not match" ARGS dump data/damaged.hsfa)
+hsfanim_cli_test(dump_truncated EXIT 1 MATCH "truncated.hsfa: not a complete .hsfa file: its integrity trailer is missing" ARGS dump data/truncated.hsfa)
 hsfanim_cli_test(dump_short EXIT 1 MATCH "not an .hsfa file \\(0 bytes\\)" ARGS dump --max-file-size 1000000 /dev/null)
 
 # hsfanim play (runtime-min): JSON lines per tick, the table, refusals.
@@ -124,4 +126,6 @@ hsfanim_cli_test(play_no_events_no_click EXIT 0 MATCH "\"open_lid\": \\{\"runnin
 hsfanim_cli_test(play_invalid_xml EXIT 1 MATCH "TICK_NOT_INCREASING" ARGS play data/bad_ticks.xml)
 hsfanim_cli_test(play_garbage EXIT 1 MATCH "not_hsfa.bin: not an .hsfa file: its identifier is not 'HSFA' \\[bad_identifier\\]" ARGS play data/not_hsfa.bin)
 hsfanim_cli_test(play_corrupt EXIT 1 MATCH "corrupt.hsfa: .*\\[malformed\\]" ARGS play data/corrupt.hsfa)
+hsfanim_cli_test(play_damaged EXIT 1 MATCH "damaged.hsfa: .*\\[damaged\\]" ARGS play data/damaged.hsfa)
+hsfanim_cli_test(play_truncated EXIT 1 MATCH "truncated.hsfa: .*\\[truncated\\]" ARGS play data/truncated.hsfa)
 hsfanim_cli_test(play_missing EXIT 3 MATCH "cannot read 'missing.hsfa'" ARGS play missing.hsfa)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hsfanim/fb/hsfanim_generated.h"
+#include "hsfanim/rt/integrity.h"
 #include "hsfanim/rt/player.h"
 #include "rt_compile.h"
 
@@ -46,11 +47,39 @@ rt::ErrorCode try_open(const std::vector<std::uint8_t>& bytes) {
     return rt::ErrorCode::ok;
 }
 
+// A FlatBuffer followed by its integrity trailer: an .hsfa file.
+std::vector<std::uint8_t> sealed(const std::uint8_t* data, std::size_t size) {
+    std::vector<std::uint8_t> out(data, data + size);
+    out.resize(size + rt::trailer_size);
+    rt::write_trailer(out.data(), size, out.data() + size);
+    return out;
+}
+
+std::vector<std::uint8_t> sealed(const flatbuffers::FlatBufferBuilder& b) {
+    return sealed(b.GetBufferPointer(), b.GetSize());
+}
+
+// The same file with its FlatBuffer changed and the trailer recomputed: what
+// the verifier behind the checksum sees (and what the fuzz targets feed it).
+std::vector<std::uint8_t> resealed(const std::vector<std::uint8_t>& file) {
+    return sealed(file.data(), file.size() - rt::trailer_size);
+}
+
 std::vector<std::uint8_t> with_version(std::uint16_t major, std::uint16_t minor) {
     flatbuffers::FlatBufferBuilder b;
     const fb::FormatVersion v(major, minor);
     b.Finish(fb::CreateDocument(b, &v), fb::DocumentIdentifier());
-    return {b.GetBufferPointer(), b.GetBufferPointer() + b.GetSize()};
+    return sealed(b);
+}
+
+// CRC-32C bit by bit, the definition the fast paths must agree with.
+std::uint32_t crc32c_reference(const std::uint8_t* p, std::size_t n) {
+    std::uint32_t c = ~0U;
+    for (std::size_t i = 0; i < n; ++i) {
+        c ^= p[i];
+        for (int k = 0; k < 8; ++k) c = (c >> 1) ^ ((c & 1U) != 0 ? 0x82F63B78U : 0U);
+    }
+    return ~c;
 }
 
 }  // namespace
@@ -95,27 +124,63 @@ TEST_CASE("rt: wrong identifier, too small, versions") {
     CHECK(p->minor_version() == 7);
 }
 
-TEST_CASE("rt: every truncation is refused, except of trailing padding") {
-    const auto bytes = rt_test::compile(kDoc);
-    for (std::size_t n = 0; n < bytes.size(); ++n) {
-        const std::vector<std::uint8_t> cut(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n));
-        const bool refused = try_open(cut) != rt::ErrorCode::ok;
-        // The builder pads the end of the buffer (the first string it wrote) to
-        // alignment: cutting only zero padding loses nothing the reader uses.
-        bool padding = true;
-        for (std::size_t i = n; i < bytes.size(); ++i) padding = padding && bytes[i] == 0;
-        if (!padding) CHECK_MESSAGE(refused, "accepted a cut at " << n << " of " << bytes.size());
+TEST_CASE("rt: CRC-32C") {
+    const std::string check = "123456789";  // the catalogued check value
+    CHECK(rt::crc32c(reinterpret_cast<const std::uint8_t*>(check.data()), check.size()) == 0xE3069283U);
+    CHECK(rt::crc32c(nullptr, 0) == 0);
+    std::vector<std::uint8_t> bytes(100);
+    for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<std::uint8_t>(i * 37 + 11);
+    for (std::size_t start = 0; start < 9; ++start) {  // every alignment and every tail length
+        for (std::size_t n = 0; start + n <= bytes.size(); n += 7) {
+            CHECK(rt::crc32c(bytes.data() + start, n) == crc32c_reference(bytes.data() + start, n));
+        }
     }
 }
 
-TEST_CASE("rt: every single-bit flip is refused or plays safely") {
+TEST_CASE("rt: every truncation and every appended byte is refused before the verifier") {
     const auto bytes = rt_test::compile(kDoc);
-    std::size_t refused = 0;
+    for (std::size_t n = 0; n < bytes.size(); ++n) {
+        const std::vector<std::uint8_t> cut(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n));
+        const rt::ErrorCode code = try_open(cut);
+        CHECK_MESSAGE((code == rt::ErrorCode::too_small || code == rt::ErrorCode::bad_identifier ||
+                       code == rt::ErrorCode::truncated),
+                      "a cut at " << n << " of " << bytes.size() << " gave " << rt::to_string(code));
+    }
+    auto longer = bytes;
+    longer.push_back(0);
+    CHECK(try_open(longer) == rt::ErrorCode::truncated);
+    const std::vector<std::uint8_t> unsealed(bytes.begin(), bytes.end() - rt::trailer_size);
+    CHECK(try_open(unsealed) == rt::ErrorCode::truncated);
+}
+
+TEST_CASE("rt: every single-bit flip is refused before the verifier") {
+    const auto bytes = rt_test::compile(kDoc);
     for (std::size_t i = 0; i < bytes.size(); ++i) {
         for (int bit = 0; bit < 8; ++bit) {
             auto flipped = bytes;
             flipped[i] = static_cast<std::uint8_t>(flipped[i] ^ (1U << bit));
-            if (try_open(flipped) != rt::ErrorCode::ok) ++refused;
+            const rt::ErrorCode code = try_open(flipped);
+            // The identifier is checked first; a flip in the trailer's length
+            // or magic is a missing trailer, anywhere else a bad checksum.
+            const std::size_t n = bytes.size() - rt::trailer_size;  // where the trailer starts
+            const bool in_length_or_magic = (i >= n && i < n + 4) || i >= n + 8;
+            const rt::ErrorCode expected = i >= 4 && i < 8  ? rt::ErrorCode::bad_identifier
+                                           : in_length_or_magic ? rt::ErrorCode::truncated
+                                                                : rt::ErrorCode::damaged;
+            CHECK_MESSAGE(code == expected, "flip of bit " << bit << " of byte " << i << " gave "
+                                                            << rt::to_string(code));
+        }
+    }
+}
+
+TEST_CASE("rt: behind the checksum, every single-bit flip is refused or plays safely") {
+    const auto bytes = rt_test::compile(kDoc);
+    std::size_t refused = 0;
+    for (std::size_t i = 0; i + rt::trailer_size < bytes.size(); ++i) {
+        for (int bit = 0; bit < 8; ++bit) {
+            auto flipped = bytes;
+            flipped[i] = static_cast<std::uint8_t>(flipped[i] ^ (1U << bit));
+            if (try_open(resealed(flipped)) != rt::ErrorCode::ok) ++refused;
         }
     }
     CHECK(refused > 0);
@@ -133,7 +198,7 @@ TEST_CASE("rt: broken invariants are refused with their rule") {
     db.add_format_version(&v);
     db.add_timelines(tv);
     b.Finish(db.Finish(), fb::DocumentIdentifier());
-    const std::vector<std::uint8_t> bytes(b.GetBufferPointer(), b.GetBufferPointer() + b.GetSize());
+    const std::vector<std::uint8_t> bytes = sealed(b);
     rt::Error e;
     CHECK(!rt::Program::open(bytes.data(), bytes.size(), &e).has_value());
     CHECK(e.code == rt::ErrorCode::invariant);

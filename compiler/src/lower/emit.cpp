@@ -7,11 +7,13 @@
 // CreateSharedString, whose pool compares contents, so equal strings share
 // storage the same way on every run; defaults are not written
 // (ForceDefaults(false)) and neither are empty vectors or empty strings;
-// padding is zeroed by the builder.
+// padding is zeroed by the builder. The integrity trailer
+// (runtime-min/include/hsfanim/rt/integrity.h) is appended last.
 #include <string>
 #include <vector>
 
 #include "hsfanim/lower/lower.h"
+#include "hsfanim/rt/integrity.h"
 #include "plan.h"
 
 namespace hsfanim::lower {
@@ -53,7 +55,10 @@ public:
         b.add_sensors(sensors);
         fb::FinishDocumentBuffer(fbb_, b.Finish());
         const std::uint8_t* data = fbb_.GetBufferPointer();
-        return {data, data + fbb_.GetSize()};
+        std::vector<std::uint8_t> out(data, data + fbb_.GetSize());
+        out.resize(out.size() + rt::trailer_size);
+        rt::write_trailer(out.data(), fbb_.GetSize(), out.data() + fbb_.GetSize());
+        return out;
     }
 
 private:

@@ -245,7 +245,11 @@ std::optional<PlanInterpolator> lower_interpolator(const model::Interpolator& ip
     }
     PlanInterpolator out;
     out.kind = fb_kind(ip.kind);
-    out.name = ip.name.text;
+    // A name is data only where HOOPS looks it up (MorphData<name>); on other
+    // kinds it is a label for diagnostics, which the binary does not need.
+    if (out.kind == fb::InterpolatorKind::VertexMorph || out.kind == fb::InterpolatorKind::ColorMorph) {
+        out.name = ip.name.text;
+    }
     out.key_count = static_cast<std::uint32_t>(m);
     out.keys_per_tick = m > ticks ? static_cast<std::uint32_t>(m / ticks) : 1;
 

@@ -53,7 +53,8 @@ struct LowerOptions {
     // quantization (--quantize, issue 3) will add its settings here.
 };
 
-/// Lowers `doc` to a finished, identifier-stamped ("HSFA") FlatBuffer.
+/// Lowers `doc` to a finished, identifier-stamped ("HSFA") FlatBuffer
+/// followed by its integrity trailer (hsfanim/rt/integrity.h): an .hsfa file.
 /// Returns nullopt, having reported why, when the document cannot be
 /// represented (see the preconditions above). Thread-safe: no shared state.
 [[nodiscard]] std::optional<std::vector<std::uint8_t>> lower(const model::Document& doc,

@@ -3,8 +3,9 @@
 //
 // Contract:
 //   - Program::open never reads a byte it has not verified, on any input: it
-//     checks, in order, the size (12 bytes to 2 GiB - 1), the file identifier
-//     "HSFA", format_version (a newer major is refused, any minor of a known
+//     checks, in order, the size (20 bytes to 2 GiB - 1), the file identifier
+//     "HSFA", the integrity trailer (integrity.h: length and CRC-32C), then
+//     on the FlatBuffer before the trailer: format_version (a newer major is refused, any minor of a known
 //     major accepted), flatbuffers::Verifier with explicit max_depth and
 //     max_tables limits, then every invariant of the schema's header comment
 //     (D1-E1: indices, counts, strides, increasing ticks, finite floats, enum
@@ -38,6 +39,8 @@ enum class ErrorCode : std::uint8_t {
     too_small,            // fewer bytes than a FlatBuffer can have
     too_large,            // 2 GiB or more (the verifier cannot take it)
     bad_identifier,       // not "HSFA" at offset 4
+    truncated,            // no integrity trailer at the end: cut short, extended, or never sealed
+    damaged,              // the trailer's checksum does not match the bytes
     unsupported_version,  // format_version.major is not one this runtime knows
     malformed,            // the FlatBuffers verifier refused the buffer
     invariant,            // a semantic invariant of the schema is broken (message names it)
