@@ -15,10 +15,14 @@ set(HSFANIM_FUZZ_ENGINE_FLAGS "-fsanitize=fuzzer" CACHE STRING "Link flags of th
 # Builds every target: `cmake --build --preset fuzz` builds only this.
 add_custom_target(fuzz-targets)
 
-# hsfanim_fuzz_target(NAME [LIBS lib...] [SEEDS dir-or-file...])
-# SEEDS are replayed (only *.xml from directories); regress/<NAME>/ always is.
+# hsfanim_fuzz_target(NAME [LIBS lib...] [SEEDS dir-or-file...] [SUFFIX .ext])
+# SEEDS are replayed (from directories, only files ending in SUFFIX, default
+# .xml); regress/<NAME>/ always is.
 function(hsfanim_fuzz_target name)
-  cmake_parse_arguments(F "" "" "LIBS;SEEDS" ${ARGN})
+  cmake_parse_arguments(F "" "SUFFIX" "LIBS;SEEDS" ${ARGN})
+  if(NOT F_SUFFIX)
+    set(F_SUFFIX .xml)
+  endif()
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${F_LIBS})
@@ -34,7 +38,7 @@ function(hsfanim_fuzz_target name)
     endif()
   else()
     target_sources(${name} PRIVATE replay_main.cpp)
-    set(replay --suffix=.xml ${F_SEEDS})
+    set(replay --suffix=${F_SUFFIX} ${F_SEEDS})
     if(EXISTS ${HSFANIM_FUZZ_REGRESS}/${name})
       list(APPEND replay --suffix= ${HSFANIM_FUZZ_REGRESS}/${name})
     endif()
@@ -49,6 +53,9 @@ set(xml_seeds ${PROJECT_SOURCE_DIR}/corpus/valid ${PROJECT_SOURCE_DIR}/corpus/in
 
 hsfanim_fuzz_target(fuzz_lint LIBS hsfanim::check nlohmann_json::nlohmann_json SEEDS ${xml_seeds})
 hsfanim_fuzz_target(fuzz_item_parser LIBS hsfanim::model SEEDS ${xml_seeds})
+hsfanim_fuzz_target(fuzz_compile LIBS hsfanim::lower hsfanim::rt SEEDS ${xml_seeds})
+# The frozen binaries are its seeds; the regress/ directory holds past crashers.
+hsfanim_fuzz_target(fuzz_runtime LIBS hsfanim::rt SEEDS ${PROJECT_SOURCE_DIR}/corpus/binary SUFFIX .hsfa)
 
 # The list of targets, for .ci/fuzz-smoke: one name per line.
 get_property(targets GLOBAL PROPERTY HSFANIM_FUZZ_TARGETS)

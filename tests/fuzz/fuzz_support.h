@@ -1,28 +1,16 @@
-// What every fuzz target shares: the invariant check and the walk over a
-// diagnostic list. A broken invariant must be a crash the fuzzer can see (and
-// a replay run can report), so it traps instead of throwing or returning.
+// What the fuzz targets of the XML front end share: the walk over a
+// diagnostic list and the check that output is printable.
 #pragma once
 
 #include <cstddef>
 #include <cstdio>
 #include <string_view>
 
+#include "fuzz_check.h"
 #include "hsfanim/diag/diagnostic.h"
 #include "hsfanim/diag/sink.h"
 
 namespace hsfanim::fuzz {
-
-// Prints which invariant broke (libFuzzer keeps stderr with the crash) and traps.
-[[noreturn]] inline void broken(const char* what, const char* file, int line) {
-    std::fprintf(stderr, "fuzz invariant broken: %s (%s:%d)\n", what, file, line);
-    std::fflush(stderr);
-    __builtin_trap();
-}
-
-#define HSFANIM_FUZZ_CHECK(cond)                                         \
-    do {                                                                 \
-        if (!(cond)) ::hsfanim::fuzz::broken(#cond, __FILE__, __LINE__); \
-    } while (false)
 
 // A location must point into the text it names: at most one past its end.
 inline void check_location(const diag::Location& where, std::size_t size) {
