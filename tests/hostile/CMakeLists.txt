@@ -31,3 +31,12 @@ endforeach()
 add_test(NAME hostile.regressions
          COMMAND hostile_lint $<TARGET_FILE:hsfanim> ${CMAKE_CURRENT_BINARY_DIR}/work regressions ${hostile_flags})
 set_tests_properties(hostile.regressions PROPERTIES LABELS "hostile" TIMEOUT 60)
+
+# Atomic output of compile under injected failures and kills (strace).
+if(STRACE)
+  add_test(NAME hostile.atomic_output
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atomic_output.sh $<TARGET_FILE:hsfanim> ${STRACE}
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/atomic_output
+                   ${PROJECT_SOURCE_DIR}/corpus/valid/axis_rotation/default_axis.xml)
+  set_tests_properties(hostile.atomic_output PROPERTIES LABELS hostile SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
