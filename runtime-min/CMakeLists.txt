@@ -11,7 +11,10 @@ add_library(hsfanim_rt STATIC
   src/sensors.cpp
   src/player.cpp)
 add_library(hsfanim::rt ALIAS hsfanim_rt)
-target_include_directories(hsfanim_rt PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(hsfanim_rt PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Installed as hsfanim::runtime (cmake/package.cmake).
+set_target_properties(hsfanim_rt PROPERTIES EXPORT_NAME runtime)
 target_link_libraries(hsfanim_rt PUBLIC hsfanim::schema_fbs)
 target_compile_options(hsfanim_rt PRIVATE -fno-exceptions -fno-rtti)
 hsfanim_warnings(hsfanim_rt)

@@ -53,7 +53,10 @@ add_custom_target(hsfanim_schema_fbs_generate DEPENDS ${_fbs_h})
 add_library(hsfanim_schema_fbs INTERFACE)
 add_library(hsfanim::schema_fbs ALIAS hsfanim_schema_fbs)
 add_dependencies(hsfanim_schema_fbs hsfanim_schema_fbs_generate)
-target_include_directories(hsfanim_schema_fbs SYSTEM INTERFACE $<BUILD_INTERFACE:${_fbs_dir}> ${_fb_include})
+target_include_directories(hsfanim_schema_fbs SYSTEM INTERFACE $<BUILD_INTERFACE:${_fbs_dir}> ${_fb_include}
+                                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(hsfanim_schema_fbs PROPERTIES EXPORT_NAME schema_fbs)
+set(HSFANIM_GENERATED_HEADER ${_fbs_h} CACHE INTERNAL "The generated C++ of hsfanim.fbs")
 
 if(HSFANIM_INSTALL)
   install(FILES hsfanim.xsd hsfanim.fbs DESTINATION ${CMAKE_INSTALL_DATADIR}/hsfanim)
