@@ -1,6 +1,8 @@
 # Man pages: roff sources here; hsfanim-lint.1 gets its DIAGNOSTICS section
 # from the catalogue at build time.
 set(HSFANIM_MAN_PAGES ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim.1 ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim-explain.1
+    ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim-compile.1 ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim-dump.1
+    ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim-play.1
     ${CMAKE_CURRENT_BINARY_DIR}/hsfanim-lint.1 CACHE INTERNAL "")
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hsfanim-lint.1
