@@ -21,6 +21,14 @@
 // directory):
 //   - it prints exactly what lint printed, and exits with lint's status;
 //   - an invalid case writes no output file;
+//   - lowering, which runs only when lint finds no error, refuses nothing
+//     that lint does not report: compiled with each error code lint reports
+//     for an invalid case downgraded to a warning (--severity CODE=warning),
+//     every diagnostic compile prints is one that lint prints with the same
+//     options (same place, code and words), except for the cases that
+//     corpus/invalid/LOWERING_DISAGREES lists, each with the compiler bug that
+//     makes it disagree (a listed case that agrees fails, so that its line is
+//     removed once the bug is fixed);
 //   - a valid case compiles, twice to identical bytes, and `hsfanim dump` of
 //     the result is compared with <case>.json (rewritten by --update; a
 //     missing one fails);
@@ -82,6 +90,26 @@ std::vector<std::string> lines(const std::string& text) {
     return out;
 }
 
+// The code a diagnostic line ends with ("... [TICK_RANGE]"); empty for other lines.
+std::string code_of(const std::string& line) {
+    const std::size_t open = line.rfind(" [");
+    if (open == std::string::npos || line.back() != ']' || open + 3 >= line.size()) return {};
+    std::string code = line.substr(open + 2, line.size() - open - 3);
+    const auto upper = [](char c) { return (c >= 'A' && c <= 'Z') || c == '_'; };
+    return std::all_of(code.begin(), code.end(), upper) ? code : std::string();
+}
+
+// The codes an output reports as errors, as --severity options downgrading them to warnings.
+std::string downgrade_errors(const std::string& out) {
+    std::set<std::string> codes;
+    for (const std::string& l : lines(out)) {
+        if (l.find(": error: ") != std::string::npos && !code_of(l).empty()) codes.insert(code_of(l));
+    }
+    std::string options;
+    for (const std::string& c : codes) options += " --severity " + c + "=warning";
+    return options;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,7 +139,11 @@ int main(int argc, char** argv) {
     for (int i = 3; i + 1 < argc; ++i) {
         if (std::string(argv[i]) == "--only") only.insert(argv[i + 1]);
     }
-    int agreements = 0, compiled = 0, decoded = 0;
+    int agreements = 0, compiled = 0, decoded = 0, lowered = 0;
+    std::set<std::string> disagreeing, disagreeing_seen;  // "GROUP/case"
+    for (const std::string& l : lines(read_file(corpus / "invalid" / "LOWERING_DISAGREES"))) {
+        if (l[0] != '#') disagreeing.insert(l.substr(0, l.find(' ')));
+    }
 
     // Compiled outputs go to a fresh temporary directory, removed at the end.
     std::string temp_template = (fs::temp_directory_path() / "hsfanim-corpus-XXXXXX").string();
@@ -152,9 +184,11 @@ int main(int argc, char** argv) {
             if (fs::exists(args_file)) {
                 for (const std::string& a : lines(read_file(args_file))) args += " " + quote(a);
             }
-            const std::string cmd = "cd " + quote(f.parent_path().string()) + " && " + quote(hsfanim) +
-                                    " lint --no-source --color=never" + args + " " + quote(f.filename().string());
-            auto [out, status] = run(cmd);
+            const auto lint = [&](const std::string& options) {
+                return run("cd " + quote(f.parent_path().string()) + " && " + quote(hsfanim) +
+                           " lint --no-source --color=never" + options + " " + quote(f.filename().string()));
+            };
+            auto [out, status] = lint(args);
             out += "exit: " + std::to_string(status) + "\n";
 
             if (valid && status != 0) fail(f, "a valid case must lint with exit 0:\n" + out);
@@ -177,23 +211,46 @@ int main(int argc, char** argv) {
             // compile: the same findings as lint, and an output exactly when lint finds no error.
             const std::string stem = group + "." + f.stem().string();
             const fs::path binary = temp / (stem + ".hsfa");
-            const auto compile = [&](const fs::path& output) {
+            const auto compile = [&](const fs::path& output, const std::string& options) {
                 return run("cd " + quote(f.parent_path().string()) + " && " + quote(hsfanim) +
-                           " compile --no-source --color=never" + args + " " + quote(f.filename().string()) +
+                           " compile --no-source --color=never" + options + " " + quote(f.filename().string()) +
                            " -o " + quote(output.string()));
             };
-            auto [compile_out, cstatus] = compile(binary);
+            auto [compile_out, cstatus] = compile(binary, args);
             compile_out += "exit: " + std::to_string(cstatus) + "\n";
             if (compile_out != out) {
                 fail(f, "compile does not print what lint prints.\n--- lint\n" + out + "--- compile\n" +
                             compile_out);
             }
             if (!valid && fs::exists(binary)) fail(f, "compile of an invalid case wrote " + binary.string());
+            // Lowering refuses only what lint reports: with the case's errors downgraded, it runs.
+            if (const std::string downgraded = args + downgrade_errors(out); !valid && downgraded != args) {
+                const std::string lint_out = lint(downgraded).first;
+                const std::string lowered_out = compile(temp / (stem + ".downgraded.hsfa"), downgraded).first;
+                const std::vector<std::string> said = lines(lint_out);
+                std::string unsaid;
+                for (const std::string& l : lines(lowered_out)) {
+                    const bool new_finding = !code_of(l).empty() && std::find(said.begin(), said.end(), l) == said.end();
+                    if (new_finding) unsaid += l + "\n";
+                }
+                const std::string name = group + "/" + f.stem().string();
+                if (disagreeing.count(name) != 0) {
+                    disagreeing_seen.insert(name);
+                    if (unsaid.empty()) {
+                        fail(f, "compiled with" + downgraded + ", lowering now agrees with lint: "
+                                    "remove its line from invalid/LOWERING_DISAGREES");
+                    }
+                } else if (!unsaid.empty()) {
+                    fail(f, "compiled with" + downgraded + ", lowering reports what lint does not:\n" + unsaid +
+                                "--- lint\n" + lint_out + "--- compile\n" + lowered_out);
+                }
+                ++lowered;
+            }
             std::string dumped;
             if (valid && status == 0) {
                 ++compiled;
                 const fs::path again = temp / (stem + ".again.hsfa");
-                (void)compile(again);
+                (void)compile(again, args);
                 if (!fs::exists(binary) || !fs::exists(again)) {
                     fail(f, "compile wrote no output");
                 } else if (read_file(binary) != read_file(again)) {
@@ -261,8 +318,14 @@ int main(int argc, char** argv) {
         }
     }
     if (status != 0) fail(corpus, "hsfanim explain --list failed");
+    for (const std::string& name : only.empty() ? disagreeing : std::set<std::string>()) {
+        if (disagreeing_seen.count(name) == 0) {
+            fail(corpus / "invalid" / "LOWERING_DISAGREES", "'" + name + "' is no invalid case with errors");
+        }
+    }
 
-    std::cout << cases << " cases, " << failures << " failures, " << compiled << " compiled and dumped";
+    std::cout << cases << " cases, " << failures << " failures, " << compiled << " compiled and dumped, "
+              << lowered << " invalid compiled with their errors downgraded";
     if (!xmllint.empty()) std::cout << ", " << agreements << " XSD verdicts compared with xmllint";
     if (!flatc.empty()) std::cout << ", " << decoded << " decoded by flatc";
     if (update) std::cout << ", " << updated << " goldens written";

@@ -1,7 +1,8 @@
 // Animation rules A1-A5 (check.h): every animation with interpolators has a
 // target after inheritance; looping animations have a length; times and
-// counts are not negative; AccelTime and DecelTime fit; TicksPerSecond is
-// positive and CurrentTick within the Timeline.
+// counts are not negative and fit the format (hsfanim/check/limits.h);
+// AccelTime and DecelTime fit; TicksPerSecond is positive and CurrentTick
+// within the Timeline.
 //
 // Decisions:
 // - A1: SegSwitch and InstanceCreate interpolators do not use the
@@ -16,10 +17,15 @@
 //   its own (inherited) parameters. Its CurrentTick has no effect
 //   (rules_instancing), so A5 skips it.
 // - A negative Loop is TIME_NEGATIVE only; it does not also count as looping.
+// - A3 judges the Delay of the Animdef, of Sensors and of Actions too: they
+//   are times like an animation's.
+// - A time beyond kMaxTime is TICK_RANGE wherever it is written; A4 and A5
+//   still measure the value an animation inherits against its Timeline.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "hsfanim/check/limits.h"
 #include "rules.h"
 
 namespace hsfanim::check {
@@ -79,20 +85,31 @@ void check_loop(const Context& ctx, const ResolvedAnimation& a, const model::Tim
     if (a.is_instance()) r.note(ctx.at(t.at), "the Timeline it plays is here");
 }
 
-// A3
-void check_not_negative(const Context& ctx, const model::Attr<std::int64_t>& attr, const char* name,
-                        const std::string& element_path) {
-    if (!attr.present || !attr.value || *attr.value >= 0) return;
-    ctx.report(Code::TIME_NEGATIVE, attr.value_at, {name, std::to_string(*attr.value)},
-               element_path + "/@" + name);
+// A3 (and A5 for the upper bound of TicksPerSecond): a time in ticks,
+// 0..kMaxTime, or a count, 0..kMaxCount (limits.h).
+enum class Range : std::uint8_t { time, count };
+
+void check_range(const Context& ctx, const model::Attr<std::int64_t>& attr, const char* name,
+                 const std::string& element_path, Range range = Range::time) {
+    if (!attr.present || !attr.value) return;
+    const std::int64_t v = *attr.value;
+    const std::string path = element_path + "/@" + name;
+    if (v < 0) {
+        ctx.report(Code::TIME_NEGATIVE, attr.value_at, {name, std::to_string(v)}, path);
+    } else if (range == Range::time && v > kMaxTime) {
+        ctx.report(Code::TICK_RANGE, attr.value_at, {std::to_string(v), std::to_string(kMaxTime)}, path);
+    } else if (range == Range::count && v > kMaxCount) {
+        ctx.report(Code::NUMBER_INVALID, attr.value_at,
+                   {std::to_string(v), std::string("; ") + name + " must be below 2^32"}, path);
+    }
 }
 
 void check_times(const Context& ctx, const model::Animation& n) {
-    check_not_negative(ctx, n.delay, "Delay", n.path);
-    check_not_negative(ctx, n.accel_time, "AccelTime", n.path);
-    check_not_negative(ctx, n.decel_time, "DecelTime", n.path);
-    check_not_negative(ctx, n.current_tick, "CurrentTick", n.path);
-    check_not_negative(ctx, n.loop, "Loop", n.path);
+    check_range(ctx, n.delay, "Delay", n.path);
+    check_range(ctx, n.accel_time, "AccelTime", n.path);
+    check_range(ctx, n.decel_time, "DecelTime", n.path);
+    check_range(ctx, n.current_tick, "CurrentTick", n.path);
+    check_range(ctx, n.loop, "Loop", n.path, Range::count);
 }
 
 // A4
@@ -151,13 +168,13 @@ void check_animations(const Context& ctx) {
     if (root.ticks_per_second.value && *root.ticks_per_second.value <= 0) {
         ctx.report(Code::TICKS_PER_SECOND, root.ticks_per_second.value_at,
                    {std::to_string(*root.ticks_per_second.value)}, root.path + "/@TicksPerSecond");
+    } else {
+        check_range(ctx, root.ticks_per_second, "TicksPerSecond", root.path, Range::count);
     }
-    check_not_negative(ctx, root.delay, "Delay", root.path);
+    check_range(ctx, root.delay, "Delay", root.path);
     for (const model::Sensor& s : root.sensors) {
-        check_not_negative(ctx, s.delay, "Delay", s.path);
-        for (const model::Action& act : s.actions) {
-            check_not_negative(ctx, act.delay, "Delay", act.path);
-        }
+        check_range(ctx, s.delay, "Delay", s.path);
+        for (const model::Action& act : s.actions) check_range(ctx, act.delay, "Delay", act.path);
     }
 
     for (const ResolvedAnimation& a : ctx.resolved.animations) {

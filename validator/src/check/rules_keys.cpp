@@ -1,7 +1,8 @@
 // Key rules K1-K4 (check.h): the values of each keyframe item against its
 // interpolator (arity, unit quaternions, colours in 0..1, affine matrices),
 // which modifiers each interpolator and the Timeline understand, and the
-// InstanceCreate fields, the AxisRot axis and the Pos Direction.
+// InstanceCreate fields, the AxisRot axis, the Pos Direction and the Trail
+// Weight.
 //
 // K3, what accepts which modifier (keys; the interpolator's Modifiers attribute
 // is the same list unless said otherwise):
@@ -37,6 +38,9 @@
 // silently read as nothing. Values are judged (K2) only on keys of the right
 // arity, so one mistake gives one diagnostic.
 // K2 also covers TargetObject Rotation, the other quaternion of the format.
+// K2 and K4: a quaternion, axis or direction is zero when it has no length
+// to normalise (check::zero_length), also when its tiny components only
+// underflow to it.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -47,6 +51,7 @@
 #include <vector>
 
 #include "hsfanim/check/interpolator_traits.h"
+#include "hsfanim/check/limits.h"
 #include "rules.h"
 
 namespace hsfanim::check {
@@ -164,7 +169,7 @@ std::string compact(double v) { return fmt::format("{:g}", v); }
 
 void check_quaternion(const Context& ctx, const double* q, model::Offset at,
                       const std::string& path) {
-    if (q[0] == 0 && q[1] == 0 && q[2] == 0 && q[3] == 0) {
+    if (zero_length(q, 4)) {
         ctx.report(Code::KEY_QUAT_ZERO, at, {}, path);
         return;
     }
@@ -204,7 +209,7 @@ void check_values(const Context& ctx, const model::Interpolator& ip, const model
     }
 }
 
-// ---- instance keys, axis, direction (K4) ------------------------------------------------
+// ---- instance keys, axis, direction, weight (K4) ----------------------------------------
 
 bool three_fields(std::string_view text) {
     const std::size_t a = text.find("$$");
@@ -216,7 +221,7 @@ bool three_fields(std::string_view text) {
     return a != 0 && b != a + 2 && text.find("$$", b + 2) == std::string_view::npos;
 }
 
-bool is_zero(const model::Vec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
+bool is_zero(const model::Vec3& v) { return zero_length(v.data(), v.size()); }
 
 void check_interpolator(const Context& ctx, const model::Interpolator& ip) {
     const std::string element = model::element_name(ip.kind);
@@ -231,6 +236,11 @@ void check_interpolator(const Context& ctx, const model::Interpolator& ip) {
     }
     if (ip.kind == InterpKind::pos && ip.direction.value && is_zero(*ip.direction.value)) {
         ctx.report(Code::DIRECTION_ZERO, ip.direction.value_at, {}, ip.path + "/@Direction");
+    }
+    if (ip.kind == InterpKind::trail && ip.weight.value &&
+        (*ip.weight.value < kMinWeight || *ip.weight.value > kMaxWeight)) {
+        ctx.report(Code::NUMBER_INVALID, ip.weight.value_at, {ip.weight.text, "; Weight must fit in 32 bits"},
+                   ip.path + "/@Weight");
     }
 
     for (const model::Key& key : ip.keys) {

@@ -1,11 +1,15 @@
-// Reference rules R1-R4 (check.h):
+// Reference rules R1-R5 (check.h):
 //   R1 every target descriptor has a known prefix and a well-formed
 //      descriptor (TARGET_PREFIX, TARGET_EMPTY, TARGET_NOT_INTEGER);
 //   R2 TOB:, ANIM: and SSR: references resolve (TOB_UNRESOLVED,
 //      ANIM_UNRESOLVED, SSR_UNRESOLVED);
 //   R3 names are unique, and each path has one alias (NAME_DUPLICATE,
 //      TARGET_OBJECT_DUPLICATE);
-//   R4 an Animation's Target is an object (TARGET_KIND).
+//   R4 an Animation's Target is an object (TARGET_KIND);
+//   R5 SubTarget Indices, which name parts of their TargetObject's geometry,
+//      count from 0 and fit the format (NUMBER_INVALID,
+//      hsfanim/check/limits.h): the first index out of range of each
+//      SubTarget is reported, as the attribute is one place.
 //
 // Descriptors checked: an Animation's Target as written (an inherited one is
 // judged where it is written), a TargetObject's Path, Condition and Action
@@ -39,6 +43,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hsfanim/check/limits.h"
 #include "hsfanim/model/item_parser.h"
 #include "rules.h"
 #include "suggest.h"
@@ -308,6 +313,18 @@ void check_names(const Context& ctx) {
     }
 }
 
+// R5
+void check_indices(const Context& ctx, const model::SubTarget& s) {
+    if (!s.indices.value) return;
+    for (const std::int64_t i : *s.indices.value) {
+        if (i >= 0 && i <= kMaxCount) continue;
+        ctx.report(Code::NUMBER_INVALID, s.indices.value_at,
+                   {std::to_string(i), "; SubTarget indices count from 0 and are below 2^32"},
+                   s.path + "/@Indices");
+        return;
+    }
+}
+
 }  // namespace
 
 void check_references(const Context& ctx) {
@@ -316,6 +333,7 @@ void check_references(const Context& ctx) {
             check_object_target(ctx, t.path_attr.text, t.path_attr.value_at, t.path + "/@Path",
                                 "a TargetObject's Path");
         }
+        for (const model::SubTarget& s : t.sub_targets) check_indices(ctx, s);
     }
     for (const ResolvedAnimation& a : ctx.resolved.animations) {
         const model::Animation& node = *a.node;

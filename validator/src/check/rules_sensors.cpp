@@ -5,7 +5,8 @@
 //      targets (IDLE_ONLY_TARGET);
 //   E3 Action types are known (ACTION_UNKNOWN), Conditions and Actions name
 //      the kind of target their event or type needs (TARGET_KIND), and
-//      ACTIVATE's Value is a delay in ticks (VALUE_NOT_NUMBER);
+//      ACTIVATE's Value is a delay in ticks (VALUE_NOT_NUMBER), within the
+//      format's times (TICK_RANGE, hsfanim/check/limits.h);
 //   E4 a sensor can fire: it has a Condition (SENSOR_NO_CONDITION) and at most
 //      one edge event (SENSOR_TWO_EDGES).
 //
@@ -33,6 +34,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hsfanim/check/limits.h"
 #include "hsfanim/model/item_parser.h"
 #include "hsfanim/check/sensor_vocabulary.h"
 #include "rules.h"
@@ -173,6 +175,9 @@ void check_action(const Context& ctx, const model::Action& a) {
         if (!ticks || *ticks < 0) {
             ctx.report(Code::VALUE_NOT_NUMBER, a.value.value_at,
                        {type, a.value.text, "a delay in ticks (an integer >= 0)"},
+                       a.path + "/@Value");
+        } else if (*ticks > kMaxTime) {
+            ctx.report(Code::TICK_RANGE, a.value.value_at, {std::to_string(*ticks), std::to_string(kMaxTime)},
                        a.path + "/@Value");
         }
     }

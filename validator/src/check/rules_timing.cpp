@@ -2,14 +2,13 @@
 // ticks, and the keys-against-ticks rule of DECISIONS.md §4.
 #include <cstdint>
 
+#include "hsfanim/check/limits.h"
 #include "rules.h"
 
 namespace hsfanim::check {
 namespace {
 
 using diag::Code;
-
-constexpr std::int64_t kMaxTick = 2147483647;  // ticks are stored as uint32 below 2^31
 
 void check_ticks(const Context& ctx, const model::Timeline& t) {
     if (t.entries.empty()) {
@@ -20,8 +19,8 @@ void check_ticks(const Context& ctx, const model::Timeline& t) {
     for (const model::TimelineEntry& e : t.entries) {
         if (e.tick < 0) {
             ctx.report(Code::TICK_NEGATIVE, e.at, {std::to_string(e.tick)}, t.path);
-        } else if (e.tick > kMaxTick) {
-            ctx.report(Code::TICK_RANGE, e.at, {std::to_string(e.tick), std::to_string(kMaxTick)}, t.path);
+        } else if (e.tick > kMaxTime) {
+            ctx.report(Code::TICK_RANGE, e.at, {std::to_string(e.tick), std::to_string(kMaxTime)}, t.path);
         }
         if (prev != nullptr && e.tick <= prev->tick) {
             ctx.report(Code::TICK_NOT_INCREASING, e.at, {std::to_string(e.tick), std::to_string(prev->tick)},

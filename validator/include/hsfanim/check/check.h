@@ -20,14 +20,19 @@
 //   K2 quaternions unit, colours in 0..1, matrices affine ... KEY_QUAT_NOT_UNIT, KEY_QUAT_ZERO,
 //                                                              KEY_COLOR_RANGE, KEY_MATRIX_NOT_AFFINE
 //   K3 modifiers that apply to the interpolator ............. MODIFIER_NOT_APPLICABLE
-//   K4 instance keys, axis and direction .................... KEY_INSTANCE_FIELDS, AXIS_ZERO,
-//                                                              DIRECTION_ZERO
+//   K4 instance keys, axis and direction; Trail Weight
+//      fits 32 bits ......................................... KEY_INSTANCE_FIELDS, AXIS_ZERO,
+//                                                              DIRECTION_ZERO, NUMBER_INVALID
 //  animations (rules_animations.cpp)
 //   A1 interpolators have a target after inheritance ........ ANIMATION_NO_TARGET
 //   A2 looping animations have length > 0 ................... LOOP_ZERO_LENGTH
-//   A3 times and counts not negative ........................ TIME_NEGATIVE
+//   A3 times and counts not negative, times < 2^31,
+//      Loop < 2^32 .......................................... TIME_NEGATIVE, TICK_RANGE,
+//                                                              NUMBER_INVALID
 //   A4 AccelTime + DecelTime fit ............................ ACCEL_DECEL_TOO_LONG
-//   A5 TicksPerSecond > 0; CurrentTick within the timeline .. TICKS_PER_SECOND, CURRENT_TICK_RANGE
+//   A5 TicksPerSecond > 0 and < 2^32; CurrentTick within
+//      the timeline ......................................... TICKS_PER_SECOND, NUMBER_INVALID,
+//                                                              CURRENT_TICK_RANGE
 //  references (rules_references.cpp)
 //   R1 target descriptors have a known prefix ............... TARGET_PREFIX, TARGET_EMPTY,
 //                                                              TARGET_NOT_INTEGER
@@ -37,6 +42,7 @@
 //      ANIM:/InstanceOf reference is unambiguous); one alias
 //      per path ............................................. NAME_DUPLICATE, TARGET_OBJECT_DUPLICATE
 //   R4 animation targets are objects ........................ TARGET_KIND
+//   R5 SubTarget indices in 0..2^32-1 ....................... NUMBER_INVALID
 //  instancing (rules_instancing.cpp)
 //   I1 InstanceOf resolves, no chains, no cycles ............ INSTANCE_UNRESOLVED, INSTANCE_CHAIN,
 //                                                              INSTANCE_CYCLE
@@ -44,11 +50,16 @@
 //  sensors    (rules_sensors.cpp)
 //   E1 known events (aliases noted) ......................... EVENT_UNKNOWN, EVENT_ALIAS
 //   E2 Invert only on level events; IdleOnly on objects ..... INVERT_ON_EDGE, IDLE_ONLY_TARGET
-//   E3 action types, their target kinds and values .......... ACTION_UNKNOWN, TARGET_KIND,
-//                                                              VALUE_NOT_NUMBER
+//   E3 action types, their target kinds and values (a
+//      delay < 2^31) ........................................ ACTION_UNKNOWN, TARGET_KIND,
+//                                                              VALUE_NOT_NUMBER, TICK_RANGE
 //   E4 sensors that can fire ................................ SENSOR_NO_CONDITION, SENSOR_TWO_EDGES
 //  hoops      (rules_hoops.cpp; only with CheckOptions::hoops)
 //   H1 portability: HOOPS_IGNORED, HOOPS_PLAYS_DIFFERENTLY, HOOPS_UNREADABLE
+//
+// The ranges (2^31, 2^32, 32-bit Weight, zero-length vectors) are those of
+// hsfanim/check/limits.h, which the compiler's lowering shares: every value
+// it refuses is an error here first, with the same code at the same place.
 #pragma once
 
 #include "hsfanim/diag/sink.h"
