@@ -26,6 +26,7 @@ hsfanim_warnings(hsfanim_model)
 # hsfanim::check — the semantic rules on the model.
 add_library(hsfanim_check STATIC
   src/check/check.cpp
+  src/check/labels.cpp
   src/check/resolve.cpp
   src/check/interpolator_traits.cpp
   src/check/sensor_vocabulary.cpp

@@ -1,5 +1,7 @@
 #include "keys.h"
 
+#include "hsfanim/check/labels.h"
+#include "hsfanim/check/limits.h"
 #include "hsfanim/check/interpolator_traits.h"
 
 #include <algorithm>
@@ -130,13 +132,6 @@ PlanModifiers collect(const std::vector<ItemModifiers>& items) {
 
 // ---- messages ---------------------------------------------------------------------------------
 
-// As the checker names an interpolator ("PosInterpolator 'p'").
-std::string label(const model::Interpolator& ip) {
-    std::string s = model::element_name(ip.kind);
-    if (!ip.name.text.empty()) s += " '" + ip.name.text + "'";
-    return s;
-}
-
 fb::ColorComponent color_component(std::string_view text) {
     if (text == "specular") return fb::ColorComponent::Specular;
     if (text == "transmission") return fb::ColorComponent::Transmission;
@@ -190,7 +185,6 @@ std::uint32_t StringTable::add(std::string_view s) {
 }
 
 std::optional<PlanTimeline> lower_timeline(const model::Timeline& t, Refusal& refusal) {
-    constexpr std::int64_t max_tick = 2147483647;
     if (t.malformed) {
         refusal.refuse(Code::ITEM_SYNTAX, t.content_at, {"the Timeline's content could not be read"}, t.path);
         return std::nullopt;
@@ -207,8 +201,8 @@ std::optional<PlanTimeline> lower_timeline(const model::Timeline& t, Refusal& re
             refusal.refuse(Code::TICK_NEGATIVE, e.at, {std::to_string(e.tick)}, t.path);
             return std::nullopt;
         }
-        if (e.tick > max_tick) {
-            refusal.refuse(Code::TICK_RANGE, e.at, {std::to_string(e.tick), std::to_string(max_tick)},
+        if (e.tick > check::kMaxTime) {
+            refusal.refuse(Code::TICK_RANGE, e.at, {std::to_string(e.tick), std::to_string(check::kMaxTime)},
                            t.path);
             return std::nullopt;
         }
@@ -231,15 +225,15 @@ std::optional<PlanInterpolator> lower_interpolator(const model::Interpolator& ip
     const std::size_t m = ip.keys.size();
     if (ip.malformed) {
         refusal.refuse(Code::ITEM_SYNTAX, ip.content_at,
-                       {"the content of " + label(ip) + " could not be read"}, ip.path);
+                       {"the content of " + check::interpolator_label(ip) + " could not be read"}, ip.path);
         return std::nullopt;
     }
     if (m == 0) {
-        refusal.refuse(Code::INTERPOLATOR_EMPTY, ip.at, {label(ip)}, ip.path);
+        refusal.refuse(Code::INTERPOLATOR_EMPTY, ip.at, {check::interpolator_label(ip)}, ip.path);
         return std::nullopt;
     }
     if (ticks == 0 || (m > ticks && m % ticks != 0) || m > std::numeric_limits<std::uint32_t>::max()) {
-        refusal.refuse(Code::KEYS_NOT_MULTIPLE, ip.at, {label(ip), std::to_string(m), std::to_string(ticks)},
+        refusal.refuse(Code::KEYS_NOT_MULTIPLE, ip.at, {check::interpolator_label(ip), std::to_string(m), std::to_string(ticks)},
                        ip.path);
         return std::nullopt;
     }
@@ -256,10 +250,15 @@ std::optional<PlanInterpolator> lower_interpolator(const model::Interpolator& ip
     std::vector<ItemModifiers> mods;
     mods.reserve(m);
     for (const model::Key& key : ip.keys) {
+        if (key.refused) {  // the item parser has said what is wrong with it
+            refusal.refuse_reported();
+            return std::nullopt;
+        }
         mods.push_back(resolve(key.modifiers, k.key_modifiers, ip.modifiers, k.default_modifiers));
         if (k.strings != 0) {
             if (!key.has_text || key.count != 0) {
-                refusal.refuse(Code::KEY_STRING_EXPECTED, key.at, {label(ip), key.text}, ip.path);
+                refusal.refuse(Code::KEY_STRING_EXPECTED, key.at,
+                               {check::interpolator_label(ip), check::item_text(refusal.document(), key)}, ip.path);
                 return std::nullopt;
             }
             if (ip.kind != InterpKind::instance_create) {
@@ -280,7 +279,7 @@ std::optional<PlanInterpolator> lower_interpolator(const model::Interpolator& ip
         if (!empty_hold && !complete) {
             std::string noun = key.count == 1 ? "number" : "numbers";
             if (key.has_text) noun += " and a string";
-            refusal.refuse(Code::KEY_ARITY, key.at, {label(ip), std::to_string(key.count), noun, k.expected},
+            refusal.refuse(Code::KEY_ARITY, key.at, {check::interpolator_label(ip), std::to_string(key.count), noun, k.expected},
                            ip.path);
             return std::nullopt;
         }
@@ -293,7 +292,7 @@ std::optional<PlanInterpolator> lower_interpolator(const model::Interpolator& ip
         }
         const double* v = ip.numbers.data() + key.first;
         if (ip.kind == InterpKind::quat_rot) {
-            if (is_zero(v, 4)) {
+            if (check::zero_length(v, 4)) {
                 refusal.refuse(Code::KEY_QUAT_ZERO, key.at, {}, ip.path);
                 return std::nullopt;
             }
@@ -308,7 +307,7 @@ std::optional<PlanInterpolator> lower_interpolator(const model::Interpolator& ip
     switch (ip.kind) {
         case InterpKind::axis_rot: {
             const model::Vec3 axis = ip.modifiers.axis.value_or(model::Vec3{0, 0, 1});
-            if (is_zero(axis.data(), 3)) {
+            if (check::zero_length(axis.data(), 3)) {
                 refusal.refuse(Code::AXIS_ZERO, ip.modifiers_attr.value_at, {}, ip.path + "/@Modifiers");
                 return std::nullopt;
             }
@@ -320,7 +319,7 @@ std::optional<PlanInterpolator> lower_interpolator(const model::Interpolator& ip
         case InterpKind::pos: {
             out.follow_path = ip.follow_path.value_or(0) != 0;
             const model::Vec3 direction = ip.direction.value.value_or(model::Vec3{0, 1, 0});
-            if (is_zero(direction.data(), 3)) {
+            if (check::zero_length(direction.data(), 3)) {
                 refusal.refuse(Code::DIRECTION_ZERO, ip.direction.value_at, {}, ip.path + "/@Direction");
                 return std::nullopt;
             }
@@ -340,8 +339,7 @@ std::optional<PlanInterpolator> lower_interpolator(const model::Interpolator& ip
             out.trail_color = ip.color.present ? ip.color.text : "lines = white";
             out.trail_style = ip.style.present ? ip.style.text : "----";
             const std::int64_t weight = ip.weight.value_or(1);
-            if (weight < std::numeric_limits<std::int32_t>::min() ||
-                weight > std::numeric_limits<std::int32_t>::max()) {
+            if (weight < check::kMinWeight || weight > check::kMaxWeight) {
                 refusal.refuse(Code::NUMBER_INVALID, ip.weight.value_at,
                                {ip.weight.text, "; Weight must fit in 32 bits"}, ip.path + "/@Weight");
                 return std::nullopt;

@@ -10,6 +10,8 @@
 //   4. the sensors, adding the targets their conditions and actions name.
 #include "plan.h"
 
+#include "hsfanim/check/labels.h"
+#include "hsfanim/check/limits.h"
 #include "hsfanim/check/sensor_vocabulary.h"
 
 #include <array>
@@ -31,7 +33,6 @@ namespace {
 using check::TargetType;
 using diag::Code;
 
-constexpr std::int64_t kMaxTime = 2147483647;  // times are ticks, which stay below 2^31
 
 std::string_view trim(std::string_view s) {
     const auto ws = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
@@ -47,8 +48,8 @@ std::optional<std::uint32_t> time_value(std::int64_t v, model::Offset at, const 
         refusal.refuse(Code::TIME_NEGATIVE, at, {what, std::to_string(v)}, path);
         return std::nullopt;
     }
-    if (v > kMaxTime) {
-        refusal.refuse(Code::TICK_RANGE, at, {std::to_string(v), std::to_string(kMaxTime)}, path);
+    if (v > check::kMaxTime) {
+        refusal.refuse(Code::TICK_RANGE, at, {std::to_string(v), std::to_string(check::kMaxTime)}, path);
         return std::nullopt;
     }
     return static_cast<std::uint32_t>(v);
@@ -61,7 +62,7 @@ std::optional<std::uint32_t> count_value(std::int64_t v, model::Offset at, const
         refusal.refuse(Code::TIME_NEGATIVE, at, {what, std::to_string(v)}, path);
         return std::nullopt;
     }
-    if (v > std::int64_t{std::numeric_limits<std::uint32_t>::max()}) {
+    if (v > check::kMaxCount) {
         refusal.refuse(Code::NUMBER_INVALID, at,
                        {std::to_string(v), std::string("; ") + what + " must be below 2^32"}, path);
         return std::nullopt;
@@ -138,7 +139,7 @@ private:
             k.first = static_cast<std::uint32_t>(plan_.interpolators.size());
             if (node.timelines.empty()) {
                 if (!node.interpolators.empty()) {
-                    refusal_.refuse(Code::TIMELINE_MISSING, node.at, {a.name}, node.path);
+                    refusal_.refuse(Code::TIMELINE_MISSING, node.at, {check::animation_ref(doc_, a)}, node.path);
                 }
                 continue;  // a grouping animation
             }

@@ -20,7 +20,12 @@ public:
     /// the document as not lowerable, whatever severity the sink gives it.
     void refuse(diag::Code code, model::Offset at, std::vector<std::string> args, std::string path);
 
+    /// Marks the document as not lowerable without a diagnostic: for what
+    /// the model's parser already reported (a model::Key with `refused`).
+    void refuse_reported() { refused_ = true; }
+
     [[nodiscard]] bool refused() const { return refused_; }
+    [[nodiscard]] const model::Document& document() const { return doc_; }
 
 private:
     const model::Document& doc_;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <utility>
 
+#include "hsfanim/check/limits.h"
 #include "hsfanim/check/target.h"
 #include "hsfanim/model/item_parser.h"
 #include "vectors.h"
@@ -118,7 +119,7 @@ TargetTable::TargetTable(const model::Document& doc, const check::Resolved& reso
         p.name = t.name.text;
         if (t.pivot.value) p.pivot = to_vec3(*t.pivot.value);
         if (t.rotation.value) {
-            if (is_zero(t.rotation.value->data(), 4)) {
+            if (check::zero_length(t.rotation.value->data(), 4)) {
                 refusal.refuse(diag::Code::KEY_QUAT_ZERO, t.rotation.value_at, {}, t.path + "/@Rotation");
             } else {
                 p.rotation = unit_quat(t.rotation.value->data());
@@ -131,7 +132,7 @@ TargetTable::TargetTable(const model::Document& doc, const check::Resolved& reso
             ps.name = s.name.text;
             ps.type = sub_target_type(s.type.text);
             for (const std::int64_t i : s.indices.value.value_or(std::vector<std::int64_t>{})) {
-                if (i < 0 || i > std::int64_t{std::numeric_limits<std::uint32_t>::max()}) {
+                if (i < 0 || i > check::kMaxCount) {
                     refusal.refuse(diag::Code::NUMBER_INVALID, s.indices.value_at,
                                    {std::to_string(i), "; SubTarget indices count from 0 and are below 2^32"},
                                    s.path + "/@Indices");

@@ -30,13 +30,6 @@ template <std::size_t N>
     return out;
 }
 
-[[nodiscard]] inline bool is_zero(const double* v, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) {
-        if (v[i] != 0) return false;
-    }
-    return true;
-}
-
 [[nodiscard]] inline fb::Vec3 to_vec3(const model::Vec3& v) {
     return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hsfanim/check/check.h"
+#include "hsfanim/check/labels.h"
 #include "hsfanim/check/resolve.h"
 #include "hsfanim/diag/sink.h"
 #include "hsfanim/model/document.h"
@@ -28,13 +29,16 @@ struct Context {
     }
 };
 
-/// "animation 'door/hinge'" style names for messages; unnamed things are
-/// named by position ("the animation at line 12").
-[[nodiscard]] std::string animation_label(const Context& ctx, const ResolvedAnimation& a);
-/// The same, ready to follow the word "animation": "'door/hinge'" or "at line 12".
-[[nodiscard]] std::string animation_ref(const Context& ctx, const ResolvedAnimation& a);
-/// "PosInterpolator 'p'" or "PosInterpolator".
-[[nodiscard]] std::string interpolator_label(const model::Interpolator& ip);
+// Names for messages (hsfanim/check/labels.h), with the context's document.
+[[nodiscard]] inline std::string animation_label(const Context& ctx, const ResolvedAnimation& a) {
+    return animation_label(ctx.doc, a);
+}
+[[nodiscard]] inline std::string animation_ref(const Context& ctx, const ResolvedAnimation& a) {
+    return animation_ref(ctx.doc, a);
+}
+[[nodiscard]] inline std::string item_text(const Context& ctx, const model::Key& key) {
+    return item_text(ctx.doc, key);
+}
 
 // The rule families, one file each (rules_<family>.cpp).
 void check_structure(const Context& ctx);

@@ -120,27 +120,6 @@ void check_modifiers(const Context& ctx, const Modifiers& m, ModSet accepted,
 
 // ---- arity (K1) -------------------------------------------------------------------------
 
-// The item as written, on one line and of bounded length, for messages.
-std::string item_text(const Context& ctx, const model::Key& key) {
-    constexpr std::size_t max_len = 60;
-    const std::string_view src = ctx.doc.source->text();
-    const std::size_t end = std::min<std::size_t>(key.end, src.size());
-    const std::size_t begin = std::min<std::size_t>(key.at, end);
-    std::string out;
-    bool space = false;
-    for (const char c : src.substr(begin, end - begin)) {
-        if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
-            space = true;
-            continue;
-        }
-        if (space && !out.empty()) out += ' ';
-        space = false;
-        out += c;
-    }
-    if (out.size() > max_len) out = out.substr(0, max_len - 3) + "...";
-    return out;
-}
-
 // True when the key has the numbers K2 can judge.
 bool check_arity(const Context& ctx, const model::Interpolator& ip, const model::Key& key) {
     const InterpolatorTraits& a = traits(ip.kind);
