@@ -15,3 +15,9 @@ add_custom_target(man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/hsfanim-lint.1)
 if(HSFANIM_INSTALL)
   install(FILES ${HSFANIM_MAN_PAGES} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 endif()
+
+# The format (section 5), written by hand; tests/man checks it names every
+# element and attribute of the XSD.
+if(HSFANIM_INSTALL)
+  install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim-format.5 DESTINATION ${CMAKE_INSTALL_MANDIR}/man5)
+endif()

@@ -12,3 +12,7 @@ hsfanim_man_test(hsfanim-lint lint ${PROJECT_BINARY_DIR}/man/hsfanim-lint.1)
 hsfanim_man_test(hsfanim-compile compile ${PROJECT_SOURCE_DIR}/man/hsfanim-compile.1)
 hsfanim_man_test(hsfanim-dump dump ${PROJECT_SOURCE_DIR}/man/hsfanim-dump.1)
 hsfanim_man_test(hsfanim-play play ${PROJECT_SOURCE_DIR}/man/hsfanim-play.1)
+add_test(NAME man.hsfanim-format
+         COMMAND ${CMAKE_COMMAND} -DPAGE=${PROJECT_SOURCE_DIR}/man/hsfanim-format.5
+                 -DXSD=${PROJECT_SOURCE_DIR}/schema/hsfanim.xsd -DGROFF=${GROFF}
+                 -P ${PROJECT_SOURCE_DIR}/tests/man/check_format_page.cmake)
