@@ -8,11 +8,31 @@ add_library(hsfanim_lower STATIC
   src/lower/targets.cpp
   src/lower/keys.cpp
   src/lower/plan.cpp
+  src/lower/quantize.cpp
   src/lower/emit.cpp)
 add_library(hsfanim::lower ALIAS hsfanim_lower)
 target_include_directories(hsfanim_lower PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(hsfanim_lower PUBLIC hsfanim::check PRIVATE hsfanim::schema_fbs hsfanim::rt)
 hsfanim_warnings(hsfanim_lower)
+
+# hsfanim::raise — a verified compiled program back to animation XML (the
+# inverse of lowering; `hsfanim decompile`). It reads through runtime-min and
+# reuses the checker's tables and resolution, so that what it writes resolves
+# as it was chosen.
+add_library(hsfanim_raise STATIC
+  src/raise/raise.cpp
+  src/raise/text.cpp
+  src/raise/numbers.cpp
+  src/raise/writer.cpp
+  src/raise/modifiers.cpp
+  src/raise/names.cpp
+  src/raise/targets.cpp
+  src/raise/sharing.cpp
+  src/raise/keys.cpp)
+add_library(hsfanim::raise ALIAS hsfanim_raise)
+target_include_directories(hsfanim_raise PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(hsfanim_raise PUBLIC hsfanim::rt PRIVATE hsfanim::schema_fbs hsfanim::check)
+hsfanim_warnings(hsfanim_raise)
 
 # The one program. Each subcommand is a thin file of its own in tool/.
 add_executable(hsfanim
@@ -27,9 +47,11 @@ add_executable(hsfanim
   tool/compile.cpp
   tool/read_bytes.cpp
   tool/dump.cpp
-  tool/play.cpp)
+  tool/decompile.cpp
+  tool/play.cpp
+  tool/migrate.cpp)
 target_include_directories(hsfanim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(hsfanim PRIVATE hsfanim::check hsfanim::lower hsfanim::rt hsfanim::schema_fbs
+target_link_libraries(hsfanim PRIVATE hsfanim::check hsfanim::lower hsfanim::raise hsfanim::hoops hsfanim::rt hsfanim::schema_fbs
                                       nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 hsfanim_warnings(hsfanim)
 

@@ -7,6 +7,7 @@ add_library(hsfanim_rt STATIC
   src/clock.cpp
   src/curves.cpp
   src/quat.cpp
+  src/keys.cpp
   src/channels.cpp
   src/sensors.cpp
   src/player.cpp)

@@ -5,7 +5,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/hsfanim_add_test.cmake)
 # ctest test per doctest test case.
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
 hsfanim_add_test(hsfanim_unit_tests ${unit_sources})
-target_link_libraries(hsfanim_unit_tests PRIVATE hsfanim::check hsfanim::lower hsfanim::rt hsfanim::schema_fbs)
+target_link_libraries(hsfanim_unit_tests PRIVATE hsfanim::check hsfanim::lower hsfanim::raise hsfanim::hoops hsfanim::rt
+                                                 hsfanim::schema_fbs)
 target_include_directories(hsfanim_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/validator/src)
 
 # The golden corpus: every case under corpus/valid and corpus/invalid.

@@ -45,3 +45,16 @@ target_include_directories(hsfanim_check PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hsfanim_check PUBLIC hsfanim::model PRIVATE fmt::fmt)
 hsfanim_warnings(hsfanim_check)
+
+# hsfanim::hoops — HOOPS's own XML dialect (tokenizer, HSF embedding) and the
+# migration to well-formed animation XML. No libxml2: the dialect is not XML.
+add_library(hsfanim_hoops STATIC
+  src/hoops/dialect.cpp
+  src/hoops/hsf.cpp
+  src/hoops/rewrite.cpp
+  src/hoops/writer.cpp
+  src/hoops/migrate.cpp)
+add_library(hsfanim::hoops ALIAS hsfanim_hoops)
+target_include_directories(hsfanim_hoops PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(hsfanim_hoops PUBLIC hsfanim::diag)
+hsfanim_warnings(hsfanim_hoops)

@@ -17,6 +17,8 @@ int run_lint(int argc, char** argv);
 int run_explain(int argc, char** argv);
 int run_compile(int argc, char** argv);
 int run_dump(int argc, char** argv);
+int run_decompile(int argc, char** argv);
 int run_play(int argc, char** argv);
+int run_migrate(int argc, char** argv);
 
 }  // namespace hsfanim::tool

@@ -8,17 +8,22 @@
 // written. Outputs are written atomically (atomic_file.h).
 #include <unistd.h>
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <string_view>
 #include <system_error>
 
 #include "atomic_file.h"
 #include "commands.h"
+#include "front_end.h"
 #include "hsfanim/check/check.h"
 #include "hsfanim/check/resolve.h"
 #include "hsfanim/lower/lower.h"
-#include "front_end.h"
 #include "inputs.h"
 #include "parallel.h"
 #include "report.h"
@@ -43,6 +48,20 @@ constexpr const char* kUsage =
     "compile never leaves a partial file. The same input always gives the same\n"
     "bytes.\n"
     "\n"
+    "Keys are stored as exact floats unless --quantize is given: then position,\n"
+    "trail, scale, colour and axis-rotation tracks are stored as integers of at\n"
+    "most BITS bits (1-16, default 16) per component over each track's own range,\n"
+    "and quaternions in smallest-three form (at most 15 bits per component, a\n"
+    "48-bit key). Each track gets the fewest bits that are as accurate as BITS\n"
+    "bits, or with --max-error=E the fewest that keep every key within E (the\n"
+    "largest difference of any component, in the track's units; for quaternions\n"
+    "the angle in degrees between the decoded and the exact rotation); a track\n"
+    "that cannot meet E, or whose quantized keys would not be smaller, stays exact,\n"
+    "and so do position tracks that orient their target along the path and\n"
+    "quaternion tracks with [es N] spins, whose playback amplifies key errors.\n"
+    "--stats prints, per output, its bytes by section and each track's bits and\n"
+    "largest error, measured by decoding every key as the player does.\n"
+    "\n"
     "Options:\n";
 
 constexpr const char* kExit =
@@ -55,22 +74,18 @@ std::vector<OptionSpec> specs() {
         {"help", 'h', false, "", "show this help and exit"},
         {"output", 'o', true, "PATH", "write to PATH (one input) or into the directory PATH/"},
         {"check", 0, false, "", "run the whole pipeline, lowering included, but write nothing"},
+        {"quantize", 0, false, "",
+         "(or --quantize=BITS) store keys lossily in at most BITS bits (1-16, default 16)"},
+        {"max-error", 0, true, "E",
+         "with --quantize: keep every key within E (units; degrees for quaternions)"},
+        {"stats", 0, false, "",
+         "print each output's bytes by section and each track's bits and largest error"},
     };
     for (OptionSpec& f : front_end_option_specs("compile N files at once (default: the number of cores)")) {
         s.push_back(f);
     }
     for (OptionSpec& d : diagnostic_option_specs()) s.push_back(d);
     return s;
-}
-
-// The same file, whether or not it exists yet.
-bool same_file(const std::string& a, const std::string& b) {
-    std::error_code ec;
-    if (fs::equivalent(a, b, ec) && !ec) return true;
-    const fs::path ca = fs::weakly_canonical(a, ec);
-    if (ec) return false;
-    const fs::path cb = fs::weakly_canonical(b, ec);
-    return !ec && ca == cb;
 }
 
 // Works out the output of every input; returns a usage error message when
@@ -106,10 +121,142 @@ std::optional<std::string> plan_outputs(const std::vector<std::string>& files, c
     return std::nullopt;
 }
 
+constexpr unsigned kMinBits = 1;
+constexpr unsigned kMaxBits = 16;
+
+// --quantize takes an optional value, which the option parser does not know:
+// "--quantize=BITS" is taken out of argv here (before any "--") and left as
+// a plain "--quantize". Returns the value given, if any.
+std::optional<std::string> take_quantize_value(std::vector<char*>& args) {
+    static constexpr std::string_view prefix = "--quantize=";
+    static char plain[] = "--quantize";
+    std::optional<std::string> value;
+    for (char*& a : args) {
+        const std::string_view arg = a;
+        if (arg == "--") break;
+        if (arg.starts_with(prefix)) {
+            value = std::string(arg.substr(prefix.size()));
+            a = plain;
+        }
+    }
+    return value;
+}
+
+std::optional<double> parse_error_bound(std::string_view text) {
+    double v = 0;
+    const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || p != text.data() + text.size() || text.empty() || !std::isfinite(v) || v < 0) {
+        return std::nullopt;
+    }
+    return v;
+}
+
+// ---- --stats -----------------------------------------------------------------------------------
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+
+std::string padded(std::string s, std::size_t width, bool right) {
+    if (s.size() >= width) return s;
+    const std::string pad(width - s.size(), ' ');
+    return right ? pad + s : s + pad;
+}
+
+const char* unit(std::string_view kind) {
+    return kind == "QuatRot" || kind == "AxisRot" ? " deg" : "";
+}
+
+const char* outcome_text(lower::TrackReport::Outcome o) {
+    switch (o) {
+        case lower::TrackReport::Outcome::quantized:
+            return "";
+        case lower::TrackReport::Outcome::over_error:
+            return "exact (max error not met)";
+        case lower::TrackReport::Outcome::not_smaller:
+            return "exact (not smaller)";
+        case lower::TrackReport::Outcome::unrepresentable:
+            return "exact (range too large)";
+        case lower::TrackReport::Outcome::follows_path:
+            return "exact (follows its path)";
+        case lower::TrackReport::Outcome::spins:
+            return "exact (spins, [es N])";
+    }
+    return "";
+}
+
+// The --stats table of one output: sections, then tracks, worst first.
+std::string stats_text(const std::string& input, const std::string& output, const lower::LowerReport& r,
+                       const lower::QuantizeOptions& q) {
+    std::string out = input + (output.empty() ? " (not written)" : " -> " + output) + ": " +
+                      std::to_string(r.sections.total()) + " bytes, format " +
+                      std::to_string(lower::format_major) + "." + std::to_string(r.format_minor) + "\n";
+    const lower::SectionSizes& z = r.sections;
+    const std::pair<const char*, std::size_t> rows[] = {
+        {"header", z.header},
+        {"strings", z.strings},
+        {"targets", z.targets},
+        {"timelines", z.timelines},
+        {"keys, exact", z.keys_exact},
+        {"keys, quantized", z.keys_quantized},
+        {"interpolators, other", z.interpolators},
+        {"animations", z.animations},
+        {"sensors", z.sensors},
+        {"trailer", z.trailer},
+        {"total", z.total()},
+    };
+    out += "  section                  bytes      %\n";
+    for (const auto& [name, bytes] : rows) {
+        char pct[16];
+        std::snprintf(pct, sizeof pct, "%.1f",
+                      z.total() == 0 ? 0.0 : 100.0 * double(bytes) / double(z.total()));
+        out += "  " + padded(name, 22, false) + padded(std::to_string(bytes), 8, true) +
+               padded(pct, 7, true) + "\n";
+    }
+    if (!q.enabled) return out;
+    std::size_t quantized = 0, exact_bytes = 0, bytes = 0;
+    for (const lower::TrackReport& t : r.tracks) {
+        quantized += t.outcome == lower::TrackReport::Outcome::quantized ? 1 : 0;
+        exact_bytes += t.exact_bytes;
+        bytes += t.bytes;
+    }
+    out += "  tracks: " + std::to_string(quantized) + " of " + std::to_string(r.tracks.size()) +
+           " quantized (bits <= " + std::to_string(q.bits) +
+           (q.max_error ? ", max error " + number(*q.max_error) : std::string()) + "); their key data " +
+           std::to_string(exact_bytes) + " -> " + std::to_string(bytes) + " bytes\n";
+    if (r.tracks.empty()) return out;
+    // Worst first: quantized tracks by largest error, then the exact ones.
+    std::vector<const lower::TrackReport*> order;
+    for (const lower::TrackReport& t : r.tracks) order.push_back(&t);
+    std::stable_sort(order.begin(), order.end(),
+                     [](const lower::TrackReport* a, const lower::TrackReport* b) {
+                         const bool qa = a->outcome == lower::TrackReport::Outcome::quantized;
+                         const bool qb = b->outcome == lower::TrackReport::Outcome::quantized;
+                         if (qa != qb) return qa;
+                         return qa && a->max_error > b->max_error;
+                     });
+    out += "  interpolator  kind      keys  bits  max error       key bytes  animation\n";
+    for (const lower::TrackReport* t : order) {
+        const bool q_ = t->outcome == lower::TrackReport::Outcome::quantized;
+        out += "  " + padded(std::to_string(t->interpolator), 12, true) + "  " + padded(t->kind, 8, false) +
+               padded(std::to_string(t->keys), 6, true) +
+               padded(q_ ? std::to_string(t->bits) : "-", 6, true) + "  ";
+        out += q_ ? padded(number(t->max_error) + unit(t->kind), 14, false) +
+                        padded(std::to_string(t->bytes), 11, true)
+                  : padded(outcome_text(t->outcome), 25, false);
+        out += "  " + (t->animation.empty() ? std::string("(unnamed)") : t->animation) + "\n";
+    }
+    return out;
+}
+
 }  // namespace
 
 int run_compile(int argc, char** argv) {
-    Options o(specs(), argc, argv, 2);
+    std::vector<char*> args(argv, argv + argc);
+    const std::optional<std::string> quantize_value = take_quantize_value(args);
+    Options o(specs(), argc, args.data(), 2);
     if (!o.error().empty()) return usage_error("compile", o.error());
     if (o.has("help")) {
         std::cout << kUsage << o.help() << kExit;
@@ -118,6 +265,29 @@ int run_compile(int argc, char** argv) {
     ReportOptions report;
     if (auto err = read_diagnostic_options(o, report)) return usage_error("compile", *err);
     if (o.positional().empty()) return usage_error("compile", "no input files");
+    lower::LowerOptions lowering;
+    if (o.has("quantize")) {
+        lowering.quantize.enabled = true;
+        if (quantize_value) {
+            const auto bits = parse_count(*quantize_value);
+            if (!bits || *bits < kMinBits || *bits > kMaxBits) {
+                return usage_error("compile", "--quantize=BITS needs a number of bits from 1 to 16, not '" +
+                                                  *quantize_value + "'");
+            }
+            lowering.quantize.bits = static_cast<unsigned>(*bits);
+        }
+    }
+    if (auto e = o.value("max-error")) {
+        if (!lowering.quantize.enabled) return usage_error("compile", "--max-error needs --quantize");
+        const auto bound = parse_error_bound(*e);
+        if (!bound) return usage_error("compile", "--max-error needs a finite number >= 0, not '" + *e + "'");
+        lowering.quantize.max_error = *bound;
+    }
+    const bool stats = o.has("stats");
+    if (stats && report.format != Format::text) {
+        return usage_error(
+            "compile", "--stats prints a table to standard output: it cannot go with --format=json or sarif");
+    }
     const bool check_only = o.has("check");
     const std::optional<std::string> out = o.value("output");
     if (!check_only && !out) {
@@ -152,6 +322,7 @@ int run_compile(int argc, char** argv) {
     // Inputs that lowering refused although the sink may show no error for
     // them (the user ignored or downgraded it): they still fail.
     std::vector<char> refused(files.size(), 0);
+    std::vector<std::string> stats_tables(files.size());
 
     {
         Progress progress(files.size(), "compiling", front.quiet);
@@ -161,7 +332,8 @@ int run_compile(int argc, char** argv) {
                 const auto doc = lint_file(files[i], front, r);
                 if (doc && !r.sink.has_errors()) {
                     const check::Resolved resolved = check::resolve(*doc);
-                    auto bytes = lower::lower(*doc, resolved, lower::LowerOptions{}, r.sink);
+                    lower::LowerReport lowered;
+                    auto bytes = lower::lower(*doc, resolved, lowering, r.sink, stats ? &lowered : nullptr);
                     if (!bytes) {
                         refused[i] = 1;
                     } else if (!check_only) {
@@ -170,6 +342,10 @@ int run_compile(int argc, char** argv) {
                                           {outputs[i], *err});
                             r.io_error = true;
                         }
+                    }
+                    if (bytes && stats && !r.io_error) {
+                        stats_tables[i] = stats_text(files[i], check_only ? std::string() : outputs[i],
+                                                     lowered, lowering.quantize);
                     }
                 }
             } catch (const std::exception& e) {
@@ -180,7 +356,10 @@ int run_compile(int argc, char** argv) {
         });
     }
 
-    if (!front.quiet) print_report(std::cout, results, report);
+    if (!front.quiet) {
+        print_report(std::cout, results, report);
+        for (const std::string& table : stats_tables) std::cout << table;
+    }
     int status = exit_status(results);
     for (std::size_t i = 0; i < files.size(); ++i) {
         if (refused[i] == 0) continue;

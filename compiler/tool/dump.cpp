@@ -11,7 +11,9 @@
 // absent vectors print as [], absent strings as "", absent structs as their
 // documented defaults (null where the interpolator's kind has no such field).
 // Floats are printed in their shortest round-trip form; string-table indices
-// are printed, and next to them the strings they name. An .xml input is
+// are printed, and next to them the strings they name; quantized keys are
+// printed as stored (quant_keys, the packed bytes), and next to them the
+// floats they decode to (decoded_values). An .xml input is
 // compiled in memory first (lint's checks with default options).
 #include <array>
 #include <cctype>
@@ -30,9 +32,10 @@
 #include "hsfanim/diag/render.h"
 #include "hsfanim/fb/hsfanim_generated.h"
 #include "hsfanim/lower/lower.h"
-#include "hsfanim/rt/integrity.h"
-#include "hsfanim/rt/program.h"
 #include "hsfanim/model/load.h"
+#include "hsfanim/rt/integrity.h"
+#include "hsfanim/rt/keys.h"
+#include "hsfanim/rt/program.h"
 #include "options.h"
 #include "read_bytes.h"
 #include "report.h"
@@ -161,7 +164,24 @@ json string_list(const fbs::Vector<fbs::Offset<fbs::String>>* v) {
     return out;
 }
 
-json to_json(const fb::Document& d) {
+// A quantized interpolator's keys as they decode (rt::key_value, what
+// plays), beside the stored integers as string_values is beside strings;
+// empty when the keys are exact floats (`values` shows them).
+json decoded(const rt::Program& program, std::uint32_t interpolator) {
+    json out = json::array();
+    const fb::Interpolator* ip = program.document().interpolators()->Get(interpolator);
+    const std::uint32_t stride = rt::key_stride(program, interpolator);
+    if (ip->quant_bits() == 0 || stride == 0) return out;
+    float key[rt::max_key_floats];
+    for (std::uint32_t k = 0; k < ip->key_count(); ++k) {
+        if (!rt::key_value(program, interpolator, k, key)) break;
+        for (std::uint32_t c = 0; c < stride; ++c) out.push_back(number(key[c]));
+    }
+    return out;
+}
+
+json to_json(const rt::Program& program) {
+    const fb::Document& d = program.document();
     json j;
     j["file_identifier"] = fb::DocumentIdentifier();
     j["format_version"] =
@@ -236,6 +256,11 @@ json to_json(const fb::Document& d) {
         x["trail_weight"] = ip->trail_weight();
         x["trail_style"] = text(ip->trail_style());
         x["use_findex"] = ip->use_findex();
+        x["quant_bits"] = ip->quant_bits();
+        x["quant_min"] = floats(ip->quant_min());
+        x["quant_step"] = floats(ip->quant_step());
+        x["quant_keys"] = scalars(ip->quant_keys());
+        x["decoded_values"] = decoded(program, static_cast<std::uint32_t>(i));
         j["interpolators"].push_back(std::move(x));
     }
 
@@ -402,13 +427,9 @@ int run_dump(int argc, char** argv) {
         return exit_ok;
     }
     if (o.positional().size() != 1) return usage_error("dump", "needs exactly one input file");
-    std::size_t max = std::size_t{256} << 20;
-    if (auto m = o.value("max-file-size")) {
-        const auto n = parse_count(*m);
-        if (!n) return usage_error("dump", "--max-file-size needs a number of bytes");
-        // The verifier cannot take buffers of 2 GiB and more.
-        max = std::min<std::size_t>(*n, FLATBUFFERS_MAX_BUFFER_SIZE - 1);
-    }
+    const auto cap = binary_size_cap(o);
+    if (!cap) return usage_error("dump", "--max-file-size needs a number of bytes");
+    const std::size_t max = *cap;
     const std::string file = o.positional().front();
     std::string err;
     auto bytes = read_bytes(file, max, err);
@@ -436,7 +457,7 @@ int run_dump(int argc, char** argv) {
     rt::Error error;
     const auto program = rt::Program::open(bytes->data(), bytes->size(), &error);
     if (!program) return refuse(file, error.message);
-    json j = to_json(program->document());
+    json j = to_json(*program);
     // The trailer (rt/integrity.h) is not part of the FlatBuffer; its
     // checksum is printed so that a golden pins the exact bytes.
     const std::size_t payload = bytes->size() - rt::trailer_size;

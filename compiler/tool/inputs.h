@@ -13,4 +13,8 @@ namespace hsfanim::tool {
 [[nodiscard]] std::vector<std::string> expand_inputs(const std::vector<std::string>& paths,
                                                      const std::string& extension);
 
+/// Whether `a` and `b` name the same file, whether or not it exists yet
+/// (an output must never be written over its own input).
+[[nodiscard]] bool same_file(const std::string& a, const std::string& b);
+
 }  // namespace hsfanim::tool

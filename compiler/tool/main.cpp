@@ -14,11 +14,13 @@ constexpr const char* kHelp =
     "The toolchain for HSF animation XML (the Animdef format of HOOPS).\n"
     "\n"
     "Commands:\n"
-    "  lint      check animation files and report problems\n"
-    "  compile   check animation files and compile them to .hsfa binaries\n"
-    "  dump      print a compiled .hsfa file as JSON\n"
-    "  play      play an animation and print its state per tick\n"
-    "  explain   tell what a diagnostic code means\n"
+    "  lint       check animation files and report problems\n"
+    "  compile    check animation files and compile them to .hsfa binaries\n"
+    "  dump       print a compiled .hsfa file as JSON\n"
+    "  decompile  write a compiled .hsfa file back as animation XML\n"
+    "  play       play an animation and print its state per tick\n"
+    "  migrate    rewrite files written by HOOPS as well-formed animation XML\n"
+    "  explain    tell what a diagnostic code means\n"
     "\n"
     "'hsfanim COMMAND --help' describes a command; 'man hsfanim' the whole tool.\n"
     "\n"
@@ -38,7 +40,9 @@ constexpr Command kCommands[] = {
     {"lint", hsfanim::tool::run_lint},
     {"compile", hsfanim::tool::run_compile},
     {"dump", hsfanim::tool::run_dump},
+    {"decompile", hsfanim::tool::run_decompile},
     {"play", hsfanim::tool::run_play},
+    {"migrate", hsfanim::tool::run_migrate},
     {"explain", hsfanim::tool::run_explain},
 };
 

@@ -269,12 +269,9 @@ int run_play(int argc, char** argv) {
     if (o.positional().size() != 1) return usage_error("play", "needs exactly one input file");
     const std::string format = o.value("format").value_or("json");
     if (format != "json" && format != "table") return usage_error("play", "unknown format '" + format + "' (json, table)");
-    std::size_t max = std::size_t{256} << 20;
-    if (auto m = o.value("max-file-size")) {
-        const auto n = parse_count(*m);
-        if (!n) return usage_error("play", "--max-file-size needs a number of bytes");
-        max = std::min<std::size_t>(*n, FLATBUFFERS_MAX_BUFFER_SIZE - 1);
-    }
+    const auto cap = binary_size_cap(o);
+    if (!cap) return usage_error("play", "--max-file-size needs a number of bytes");
+    const std::size_t max = *cap;
     std::vector<double> at;
     for (const std::string& v : o.values("at")) {
         const auto t = parse_tick(v);

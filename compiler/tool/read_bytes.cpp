@@ -1,5 +1,11 @@
 #include "read_bytes.h"
 
+#include <flatbuffers/base.h>
+
+#include <algorithm>
+
+#include "options.h"
+
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -7,6 +13,14 @@
 #include <iostream>
 
 namespace hsfanim::tool {
+
+std::optional<std::size_t> binary_size_cap(const Options& o) {
+    const auto m = o.value("max-file-size");
+    if (!m) return std::size_t{256} << 20;
+    const auto n = parse_count(*m);
+    if (!n) return std::nullopt;
+    return std::min<std::size_t>(*n, FLATBUFFERS_MAX_BUFFER_SIZE - 1);
+}
 
 std::optional<std::vector<std::uint8_t>> read_bytes(const std::string& path, std::size_t max,
                                                     std::string& err) {

@@ -10,6 +10,13 @@
 
 namespace hsfanim::tool {
 
+class Options;
+
+/// The size cap of a command that reads binaries: --max-file-size BYTES
+/// (default 256 MiB), at most 2 GiB - 1, which the FlatBuffers verifier
+/// cannot exceed. nullopt when the value is not a number of bytes.
+[[nodiscard]] std::optional<std::size_t> binary_size_cap(const Options& o);
+
 /// Reads the whole file, or standard input for "-". Returns nullopt and sets
 /// `err` when it cannot be read or is larger than `max` bytes. The vector's
 /// storage comes from operator new, so it is aligned for every scalar of the

@@ -51,13 +51,26 @@ bool has(fb::Modifier m, KeyFlags f) { return (m.flags() & f) != KeyFlags::NONE;
 
 bool linear_like(Curve c) { return c == Curve::Default || c == Curve::Linear || c == Curve::FollowLinear; }
 
-// The effective value of key j (component i), following '*' back to key 0.
-double key_value(const Channel& c, std::uint32_t j, std::uint32_t i) {
+// The effective value of key j (its stride components), following '*' back
+// to key 0. Every key value the player uses is read here, through the one
+// decoder (KeyReader, hsfanim/rt/keys.h), exact or quantized alike.
+struct Key {
+    double v[4] = {0, 0, 0, 0};  // stride 1, 3 or 4 (Matrix keys are read whole, in evaluate_channel)
+};
+
+Key key_value(const Channel& c, std::uint32_t j) {
+    Key out;
     if (c.mods != nullptr) {
         while (j > 0 && has(c.mods[j], KeyFlags::Hold)) --j;
-        if (j == 0 && has(c.mods[0], KeyFlags::Hold) && c.captured) return c.start[i];
+        if (j == 0 && has(c.mods[0], KeyFlags::Hold) && c.captured) {
+            for (std::uint32_t i = 0; i < 4; ++i) out.v[i] = c.start[i];
+            return out;
+        }
     }
-    return c.values[j * c.stride + i];
+    float f[max_key_floats];
+    c.keys.read(j, f);
+    for (std::uint32_t i = 0; i < c.keys.stride() && i < 4; ++i) out.v[i] = f[i];
+    return out;
 }
 
 double key_time(const Player::State& s, const Channel& c, std::uint32_t j) {
@@ -75,8 +88,8 @@ void numeric(const Player::State& st, const Channel& c, KeySegment ks, double* o
     const fb::Interpolator* ip = c.ip;
     const std::uint32_t m = ip->key_count();
     if (ks.last || m == 1) {
-        const std::uint32_t j = ks.last ? std::min(ks.k, m - 1) : 0;
-        for (std::uint32_t i = 0; i < n; ++i) out[i] = key_value(c, j, i);
+        const Key key = key_value(c, ks.last ? std::min(ks.k, m - 1) : 0);
+        for (std::uint32_t i = 0; i < n; ++i) out[i] = key.v[i];
         return;
     }
     const std::uint32_t k = ks.k;
@@ -85,14 +98,13 @@ void numeric(const Player::State& st, const Channel& c, KeySegment ks, double* o
     if (has(mod, KeyFlags::Ease)) s = ease(s);
     const Curve curve = mod.curve();
     if (curve == Curve::Discrete) {
-        for (std::uint32_t i = 0; i < n; ++i) out[i] = key_value(c, s < 1 ? k : k + 1, i);
+        const Key key = key_value(c, s < 1 ? k : k + 1);
+        for (std::uint32_t i = 0; i < n; ++i) out[i] = key.v[i];
         return;
     }
+    const Key from = key_value(c, k), to = key_value(c, k + 1);
     if (linear_like(curve)) {
-        for (std::uint32_t i = 0; i < n; ++i) {
-            const double a = key_value(c, k, i);
-            out[i] = a + s * (key_value(c, k + 1, i) - a);
-        }
+        for (std::uint32_t i = 0; i < n; ++i) out[i] = from.v[i] + s * (to.v[i] - from.v[i]);
         return;
     }
     // Hermite, Tcb, Follow.
@@ -104,18 +116,21 @@ void numeric(const Player::State& st, const Channel& c, KeySegment ks, double* o
     const bool tcb_curve = curve == Curve::Tcb;
     const TcbParams a = tcb_curve ? tcb(ip, k) : TcbParams{};
     const TcbParams b = tcb_curve ? tcb(ip, k + 1) : TcbParams{};
+    const Key before = prev_ok ? key_value(c, k - 1) : from;
+    const Key after = next_ok ? key_value(c, k + 2) : to;
     for (std::uint32_t i = 0; i < n; ++i) {
-        const double p1 = key_value(c, k, i), p2 = key_value(c, k + 1, i);
-        const double p0 = prev_ok ? key_value(c, k - 1, i) : p1;
-        const double p3 = next_ok ? key_value(c, k + 2, i) : p2;
+        const double p1 = from.v[i], p2 = to.v[i];
+        const double p0 = before.v[i];
+        const double p3 = after.v[i];
         const Tangents t = kb_tangents(p0, p1, p2, p3, a, b, d0, t2 - t1, d2, curve != Curve::Follow);
         out[i] = hermite(p1, p2, t.out, t.in, s);
     }
 }
 
 Quat key_quat(const Channel& c, std::uint32_t j) {
-    return {static_cast<float>(key_value(c, j, 0)), static_cast<float>(key_value(c, j, 1)),
-            static_cast<float>(key_value(c, j, 2)), static_cast<float>(key_value(c, j, 3))};
+    const Key q = key_value(c, j);
+    return {static_cast<float>(q.v[0]), static_cast<float>(q.v[1]), static_cast<float>(q.v[2]),
+            static_cast<float>(q.v[3])};
 }
 
 Quat quaternion(const Channel& c, KeySegment ks) {
@@ -266,7 +281,7 @@ void evaluate_channel(Player::State& s, Channel& c, double position, bool at_end
             break;
         case InterpolatorKind::Matrix:
             if (t == nullptr) break;
-            for (std::uint32_t i = 0; i < 16; ++i) t->matrix.m[i] = c.ip->values()->Get(step_key * 16 + i);
+            c.keys.read(step_key, t->matrix.m);
             t->matrix_key = true;
             break;
         case InterpolatorKind::SegSwitch: {

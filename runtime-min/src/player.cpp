@@ -291,10 +291,7 @@ std::optional<Player> Player::create(const Program& program) {
             ch.animation = i;
             ch.ip = d.interpolators()->Get(fa->first_interpolator() + k);
             if (ch.ip->modifiers() != nullptr) ch.mods = ch.ip->modifiers()->Get(0);
-            if (ch.ip->values() != nullptr) {
-                ch.values = ch.ip->values()->data();
-                ch.stride = ch.ip->values()->size() / ch.ip->key_count();
-            }
+            ch.keys = KeyReader(*ch.ip);
             ch.target = fa->target() < 0 ? none : static_cast<std::uint32_t>(fa->target());
             const double last = time_of(a.ticks, static_cast<double>(ch.ip->key_count() - 1) / ch.ip->keys_per_tick());
             a.length = std::max(a.length, last);

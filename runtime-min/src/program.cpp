@@ -7,6 +7,8 @@
 // once, and playback then indexes without checks. max_tables bounds DAG
 // amplification: in a tree every table takes at least 4 bytes of its own, so
 // more visits than size / 4 mean shared offsets, which compilers never write.
+#include "hsfanim/rt/program.h"
+
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -15,7 +17,8 @@
 
 #include "hsfanim/fb/hsfanim_generated.h"
 #include "hsfanim/rt/integrity.h"
-#include "hsfanim/rt/program.h"
+#include "hsfanim/rt/keys.h"
+#include "key_layout.h"
 
 namespace hsfanim::rt {
 namespace {
@@ -32,32 +35,8 @@ bool finite(const fb::Vec3* v) { return v == nullptr || (finite(v->x()) && finit
 bool unit(double x, double y, double z, double w) { return std::fabs(std::sqrt(x * x + y * y + z * z + w * w) - 1) <= 1e-4; }
 bool unit(const fb::Vec3* v) { return v == nullptr || unit(v->x(), v->y(), v->z(), 0); }
 
-std::uint32_t stride(fb::InterpolatorKind k) {
-    switch (k) {
-        case fb::InterpolatorKind::QuatRot: return 4;
-        case fb::InterpolatorKind::AxisRot: return 1;
-        case fb::InterpolatorKind::Matrix: return 16;
-        case fb::InterpolatorKind::InstanceCreate: return 3;
-        case fb::InterpolatorKind::SegSwitch:
-        case fb::InterpolatorKind::AttSwitch:
-        case fb::InterpolatorKind::SegMove:
-        case fb::InterpolatorKind::VertexMorph:
-        case fb::InterpolatorKind::ColorMorph: return 1;
-        default: return 3;  // Pos, Trail, Scale, Color
-    }
-}
-
-bool string_keys(fb::InterpolatorKind k) {
-    switch (k) {
-        case fb::InterpolatorKind::SegSwitch:
-        case fb::InterpolatorKind::AttSwitch:
-        case fb::InterpolatorKind::SegMove:
-        case fb::InterpolatorKind::VertexMorph:
-        case fb::InterpolatorKind::ColorMorph:
-        case fb::InterpolatorKind::InstanceCreate: return true;
-        default: return false;
-    }
-}
+using layout::stride;
+using layout::string_keys;
 
 template <class E>
 bool in_enum(E e, E max) {
@@ -142,6 +121,68 @@ private:
         return true;
     }
 
+    // Q1-Q4 of a quantized interpolator (quant_bits != 0). Lengths are O(1);
+    // quaternion records are decoded once each, as exact values are checked
+    // once each.
+    bool quantized(const fb::Interpolator& ip, std::size_t i) {
+        const fb::InterpolatorKind kind = ip.kind();
+        const unsigned bits = ip.quant_bits();
+        if (!layout::quantizable(kind, bits)) {
+            return fail("Q1: interpolator %zu (%s) cannot be quantized with %u bits", i,
+                        fb::EnumNameInterpolatorKind(kind), bits);
+        }
+        if (ip.values() != nullptr || ip.strings() != nullptr) {
+            return fail("Q1: interpolator %zu is quantized but also has exact values or strings", i);
+        }
+        const bool quat = kind == fb::InterpolatorKind::QuatRot;
+        const std::uint32_t n = stride(kind);
+        const std::uint64_t total = std::uint64_t{ip.key_count()} * quant_record_bits(quat, n, bits);
+        const auto* packed = ip.quant_keys();
+        if (len(packed) != (total + 7) / 8) {
+            return fail("Q2: interpolator %zu has %zu bytes of quantized keys, not %llu", i, len(packed),
+                        static_cast<unsigned long long>((total + 7) / 8));
+        }
+        if (total % 8 != 0 && (packed->Get(u(len(packed) - 1)) >> (total % 8)) != 0) {
+            return fail("Q2: interpolator %zu has bits set past its last quantized key", i);
+        }
+        if (quat) {
+            if (ip.quant_min() != nullptr || ip.quant_step() != nullptr) {
+                return fail("Q3: interpolator %zu (QuatRot) has a quantization range", i);
+            }
+            const std::uint64_t record = quant_record_bits(true, 4, bits);
+            for (std::uint64_t k = 0; k < ip.key_count(); ++k) {
+                double sum = 0;
+                for (unsigned c = 0; c < 3; ++c) {
+                    const std::uint32_t q =
+                        layout::read_bits(packed->data(), k * record + 3 + c * bits, bits);
+                    if (q == 0) {
+                        return fail("Q4: interpolator %zu key %llu has an invalid smallest-three component",
+                                    i, static_cast<unsigned long long>(k));
+                    }
+                    const double x = dequantize_small(q, bits);
+                    sum += x * x;
+                }
+                if (sum > 1) {
+                    return fail(
+                        "Q4: interpolator %zu key %llu is not a unit quaternion (smallest three too large)",
+                        i, static_cast<unsigned long long>(k));
+                }
+            }
+            return true;
+        }
+        if (len(ip.quant_min()) != n || len(ip.quant_step()) != n) {
+            return fail("Q3: interpolator %zu does not have %u quantization minimums and steps", i, n);
+        }
+        const std::uint32_t top = (std::uint32_t{1} << bits) - 1;
+        for (std::uint32_t c = 0; c < n; ++c) {
+            const float min = ip.quant_min()->Get(c), step = ip.quant_step()->Get(c);
+            if (!finite(min) || !finite(step) || step < 0 || !finite(dequantize(min, step, top))) {
+                return fail("Q3: interpolator %zu has a quantization range that is not finite", i);
+            }
+        }
+        return true;
+    }
+
     bool interpolators() {
         const std::size_t strings = len(d_.strings());
         for (std::size_t i = 0; i < len(d_.interpolators()); ++i) {
@@ -151,7 +192,12 @@ private:
             if (ip->key_count() == 0 || ip->keys_per_tick() == 0) return fail("I1: interpolator %zu has no keys", i);
             if (ip->key_count() > 0x7fffffffU) return fail("I1: interpolator %zu has too many keys", i);
             const std::uint64_t items = std::uint64_t{ip->key_count()} * stride(kind);
-            if (string_keys(kind)) {
+            if (ip->quant_bits() != 0) {
+                if (!quantized(*ip, i)) return false;
+            } else if (ip->quant_min() != nullptr || ip->quant_step() != nullptr ||
+                       ip->quant_keys() != nullptr) {
+                return fail("Q1: interpolator %zu is not quantized but has quantized keys", i);
+            } else if (string_keys(kind)) {
                 if (len(ip->strings()) != items || ip->values() != nullptr) {
                     return fail("I2: interpolator %zu does not have %llu string keys", i, static_cast<unsigned long long>(items));
                 }

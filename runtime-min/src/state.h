@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hsfanim/fb/hsfanim_generated.h"
+#include "hsfanim/rt/keys.h"
 #include "hsfanim/rt/player.h"
 
 static_assert(FLATBUFFERS_LITTLEENDIAN, "runtime-min reads tick vectors in place (little-endian hosts)");
@@ -17,8 +18,7 @@ struct Channel {
     std::uint32_t animation = 0;
     const fb::Interpolator* ip = nullptr;
     const fb::Modifier* mods = nullptr;  // ip->modifiers() in place, or null (hot path: no vtable lookups)
-    const float* values = nullptr;       // ip->values() in place, or null
-    std::uint32_t stride = 0;            // floats per key
+    KeyReader keys;                      // the interpolator's numeric keys (stride 0: string keys)
     std::uint32_t target = none;
     std::uint32_t slot = none;  // ColorState or TrailState index
     std::uint32_t hint = 0;     // the timeline interval of the last evaluation

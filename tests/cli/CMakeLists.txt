@@ -129,3 +129,138 @@ hsfanim_cli_test(play_corrupt EXIT 1 MATCH "corrupt.hsfa: .*\\[malformed\\]" ARG
 hsfanim_cli_test(play_damaged EXIT 1 MATCH "damaged.hsfa: .*\\[damaged\\]" ARGS play data/damaged.hsfa)
 hsfanim_cli_test(play_truncated EXIT 1 MATCH "truncated.hsfa: .*\\[truncated\\]" ARGS play data/truncated.hsfa)
 hsfanim_cli_test(play_missing EXIT 3 MATCH "cannot read 'missing.hsfa'" ARGS play missing.hsfa)
+
+# hsfanim decompile: a compiled file back to XML that compiles to the same bytes.
+# Fixtures chain the steps, so that any subset of these tests runs on its own:
+# decompile_input compiles data/ok.xml, decompiled decompiles it to a file,
+# recompiled compiles that file again.
+set(decompile_in ${out}/decompile_in.hsfa)
+# hsfanim_decompile_test(NAME [NEEDS fixture] [GIVES fixture] ...): hsfanim_cli_test in that chain.
+function(hsfanim_decompile_test name)
+  cmake_parse_arguments(D "" "GIVES;NEEDS" "" ${ARGN})
+  hsfanim_cli_test(${name} ${D_UNPARSED_ARGUMENTS})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED "compile_out;${D_NEEDS}")
+  if(D_GIVES)
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_SETUP ${D_GIVES})
+  endif()
+endfunction()
+
+hsfanim_cli_test(help_lists_decompile EXIT 0 MATCH "dump .*decompile .*play" ARGS --help)
+hsfanim_cli_test(decompile_help EXIT 0
+  MATCH "Usage: hsfanim decompile \\[OPTIONS\\] FILE.hsfa.*-o, --output PATH.*--max-file-size BYTES.*Exit status: 0 written, 1 not a valid .hsfa file"
+  ARGS decompile --help)
+hsfanim_cli_test(decompile_no_input EXIT 2 MATCH "hsfanim decompile: needs exactly one input file" ARGS decompile)
+hsfanim_cli_test(decompile_two_inputs EXIT 2 MATCH "needs exactly one input file" ARGS decompile data/corrupt.hsfa data/damaged.hsfa)
+hsfanim_cli_test(decompile_unknown_option EXIT 2 MATCH "unknown option '--frob'" ARGS decompile --frob data/corrupt.hsfa)
+hsfanim_cli_test(decompile_missing_value EXIT 2 MATCH "option '--output' needs a value" ARGS decompile data/corrupt.hsfa --output)
+hsfanim_cli_test(decompile_bad_max EXIT 2 MATCH "--max-file-size needs a number of bytes" ARGS decompile --max-file-size lots data/corrupt.hsfa)
+hsfanim_cli_test(decompile_missing EXIT 3 MATCH "hsfanim decompile: cannot read 'missing.hsfa': No such file or directory" ARGS decompile missing.hsfa)
+hsfanim_cli_test(decompile_too_large EXIT 3 MATCH "cannot read 'data/corrupt.hsfa': larger than the limit of 10 bytes" ARGS decompile --max-file-size 10 data/corrupt.hsfa)
+hsfanim_cli_test(decompile_corrupt EXIT 1 MATCH "hsfanim decompile: data/corrupt.hsfa: .*\\[malformed\\]" ARGS decompile data/corrupt.hsfa)
+hsfanim_cli_test(decompile_damaged EXIT 1 MATCH "hsfanim decompile: data/damaged.hsfa: .*checksum.*\\[damaged\\]" ARGS decompile data/damaged.hsfa)
+hsfanim_cli_test(decompile_truncated EXIT 1 MATCH "hsfanim decompile: data/truncated.hsfa: .*\\[truncated\\]" ARGS decompile data/truncated.hsfa)
+hsfanim_cli_test(decompile_garbage EXIT 1 MATCH "not_hsfa.bin: .*\\[bad_identifier\\]" ARGS decompile data/not_hsfa.bin)
+hsfanim_cli_test(decompile_xml_input EXIT 1 MATCH "ok.xml: .*\\[bad_identifier\\]" ARGS decompile data/ok.xml)
+hsfanim_decompile_test(decompile_corrupt_to_file EXIT 1 MATCH "\\[malformed\\]" GIVES decompile_refused
+  ARGS decompile data/corrupt.hsfa -o ${out}/corrupt.xml)
+hsfanim_decompile_test(decompile_corrupt_wrote_nothing NEEDS decompile_refused EXIT 3 MATCH "cannot read"
+  ARGS lint ${out}/corrupt.xml)
+hsfanim_decompile_test(decompile_input EXIT 0 NOMATCH "." GIVES decompile_input ARGS compile data/ok.xml -o ${decompile_in})
+hsfanim_decompile_test(decompile_stdout NEEDS decompile_input EXIT 0
+  MATCH "^<\\?xml version=\"1.0\" encoding=\"UTF-8\"\\?>\n<Animdef Name=\"ok\" TicksPerSecond=\"10\">\n  <Animation Name=\"spin\" Target=\"SPATH:MODEL/wheel\">\n    <Timeline>0 10</Timeline>\n    <AxisRotInterpolator Modifiers=\"\\[v 0 1 0\\]\">0 360</AxisRotInterpolator>\n  </Animation>\n</Animdef>\n$"
+  ARGS decompile ${decompile_in})
+hsfanim_decompile_test(decompile_dash NEEDS decompile_input EXIT 0 MATCH "^<\\?xml .*</Animdef>\n$" ARGS decompile ${decompile_in} -o -)
+hsfanim_decompile_test(decompile_stdin NEEDS decompile_input EXIT 0 MATCH "<Animdef Name=\"ok\"" STDIN ${decompile_in} ARGS decompile -)
+hsfanim_decompile_test(decompile_output_is_input NEEDS decompile_input EXIT 2 MATCH "output '.*decompile_in.hsfa' is the input itself"
+  ARGS decompile ${decompile_in} -o ${decompile_in})
+hsfanim_decompile_test(decompile_unwritable NEEDS decompile_input EXIT 3
+  MATCH "hsfanim decompile: cannot write 'data/ok.xml/x.xml': Not a directory" ARGS decompile ${decompile_in} -o data/ok.xml/x.xml)
+hsfanim_decompile_test(decompile_file NEEDS decompile_input GIVES decompiled EXIT 0 NOMATCH "."
+  ARGS decompile ${decompile_in} -o ${out}/decompiled.xml)
+hsfanim_decompile_test(decompile_file_lints NEEDS decompiled EXIT 0 NOMATCH "." ARGS lint ${out}/decompiled.xml)
+hsfanim_decompile_test(decompile_recompile NEEDS decompiled GIVES recompiled EXIT 0 NOMATCH "."
+  ARGS compile ${out}/decompiled.xml -o ${out}/recompiled.hsfa)
+add_test(NAME cli.decompile_recompiled_same COMMAND ${CMAKE_COMMAND} -E compare_files ${decompile_in} ${out}/recompiled.hsfa)
+set_tests_properties(cli.decompile_recompiled_same PROPERTIES FIXTURES_REQUIRED "compile_out;recompiled")
+
+# compile --quantize, --max-error, --stats (schema/hsfanim.fbs "Quantized keys").
+hsfanim_cli_test(compile_quantize_bits_zero EXIT 2 MATCH "--quantize=BITS needs a number of bits from 1 to 16, not '0'" ARGS compile --check --quantize=0 data/ok.xml)
+hsfanim_cli_test(compile_quantize_bits_17 EXIT 2 MATCH "--quantize=BITS needs a number of bits from 1 to 16, not '17'" ARGS compile --check --quantize=17 data/ok.xml)
+hsfanim_cli_test(compile_quantize_bits_text EXIT 2 MATCH "--quantize=BITS needs a number of bits from 1 to 16, not 'x'" ARGS compile --check --quantize=x data/ok.xml)
+hsfanim_cli_test(compile_quantize_bits_empty EXIT 2 MATCH "--quantize=BITS needs a number of bits from 1 to 16, not ''" ARGS compile --check --quantize= data/ok.xml)
+hsfanim_cli_test(compile_max_error_needs_quantize EXIT 2 MATCH "--max-error needs --quantize" ARGS compile --check --max-error=0.1 data/ok.xml)
+hsfanim_cli_test(compile_max_error_negative EXIT 2 MATCH "--max-error needs a finite number >= 0, not '-1'" ARGS compile --check --quantize --max-error=-1 data/ok.xml)
+hsfanim_cli_test(compile_max_error_nan EXIT 2 MATCH "--max-error needs a finite number >= 0, not 'nan'" ARGS compile --check --quantize --max-error nan data/ok.xml)
+hsfanim_cli_test(compile_max_error_missing EXIT 2 MATCH "option '--max-error' needs a value" ARGS compile --check --quantize data/ok.xml --max-error)
+hsfanim_cli_test(compile_stats_json EXIT 2 MATCH "--stats prints a table to standard output" ARGS compile --check --stats --format=json data/ok.xml)
+hsfanim_cli_test(compile_help_quantize EXIT 0 MATCH "--quantize=BITS.*--max-error E.*--stats" ARGS compile --help)
+hsfanim_cli_test(compile_stats_exact EXIT 0
+  MATCH "^data/ok.xml \\(not written\\): [0-9]+ bytes, format 1.0\n  section +bytes +%\n  header +[0-9]+ +[0-9.]+\n  strings .*\n  targets .*\n  timelines .*\n  keys, exact +[0-9]+ .*\n  keys, quantized +0 +0.0\n  interpolators, other .*\n  animations .*\n  sensors .*\n  trailer +12 .*\n  total +[0-9]+ +100.0\n$"
+  ARGS compile --check --stats data/ok.xml)
+hsfanim_cli_test(compile_stats_quantized EXIT 0
+  MATCH "squad.xml \\(not written\\): [0-9]+ bytes, format 1.1\n.*  keys, quantized +[1-9][0-9]* .*  tracks: 2 of 2 quantized \\(bits <= 16\\); their key data 112 -> [0-9]+ bytes\n  interpolator  kind +keys  bits  max error +key bytes  animation\n +[01]  QuatRot +[34] +[0-9]+  [0-9.e-]+ deg +[0-9]+  [a-z_]+\n +[01]  QuatRot"
+  ARGS compile --check --quantize --stats ${corpus}/quaternion/squad.xml)
+hsfanim_cli_test(compile_stats_exact_tracks EXIT 0
+  MATCH "tracks: 0 of 2 quantized \\(bits <= 4, max error 0.5\\).*Pos +4 +-  exact \\(not smaller\\) +tick"
+  ARGS compile --check --quantize=4 --max-error=0.5 --stats ${corpus}/position/discrete.xml)
+hsfanim_compile_test(compile_quantize EXIT 0 NOMATCH "." ARGS compile --quantize ${corpus}/quaternion/squad.xml -o ${out}/squad_q.hsfa)
+hsfanim_compile_test(compile_quantize_dump AFTER compile_quantize EXIT 0
+  MATCH "\"minor\": 1\\}.*\"values\": \\[\\],.*\"quant_bits\": [1-9][0-9]*,\n +\"quant_min\": \\[\\],\n +\"quant_step\": \\[\\],\n +\"quant_keys\": \\[[0-9, ]+\\],\n +\"decoded_values\": \\[[-0-9., e]+\\]"
+  ARGS dump ${out}/squad_q.hsfa)
+hsfanim_compile_test(compile_quantize_plays AFTER compile_quantize EXIT 0 MATCH "\"tick\": 10, .*\"SPATH:MODEL/rig/head\": .\"translation\": .0, 0, 0., \"rotation\": .0, 0.38" ARGS play --at 0,10 ${out}/squad_q.hsfa)
+hsfanim_compile_test(compile_quantize_stats_written EXIT 0 MATCH "squad.xml -> .*squad_q2.hsfa: [0-9]+ bytes, format 1.1" ARGS compile --quantize --max-error=0.01 --stats ${corpus}/quaternion/squad.xml -o ${out}/squad_q2.hsfa)
+
+# ---- hsfanim migrate (HOOPS's XML dialect) ---------------------------------------------------
+set(hoops ${PROJECT_SOURCE_DIR}/corpus/hoops)
+add_test(NAME hoops_corpus
+         COMMAND ${CMAKE_COMMAND} "-DHSFANIM=$<TARGET_FILE:hsfanim>" -DCORPUS=${hoops}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${PROJECT_SOURCE_DIR}/tests/hoops/hoops_corpus.cmake)
+add_test(NAME hoops_play_goldens
+         COMMAND ${CMAKE_COMMAND} "-DHSFANIM=$<TARGET_FILE:hsfanim>" -DCORPUS=${hoops}
+                 -DUPDATE_TARGET=update-hoops-goldens -P ${PROJECT_SOURCE_DIR}/tests/runtime/play_goldens.cmake)
+set_tests_properties(hoops_play_goldens PROPERTIES DEPENDS hoops_corpus)
+add_custom_target(update-hoops-goldens
+  COMMAND ${CMAKE_COMMAND} "-DHSFANIM=$<TARGET_FILE:hsfanim>" -DCORPUS=${hoops} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+          -DUPDATE=1 -P ${PROJECT_SOURCE_DIR}/tests/hoops/hoops_corpus.cmake
+  COMMAND ${CMAKE_COMMAND} "-DHSFANIM=$<TARGET_FILE:hsfanim>" -DCORPUS=${hoops} -DUPDATE=1
+          -DUPDATE_TARGET=update-hoops-goldens -P ${PROJECT_SOURCE_DIR}/tests/runtime/play_goldens.cmake
+  DEPENDS hsfanim
+  COMMENT "Rewriting the corpus/hoops goldens")
+
+set(hq ${hoops}/quirks/lexical.hoops)
+hsfanim_cli_test(migrate_help EXIT 0 MATCH "Usage: hsfanim migrate.*--in-place.*Exit status: 0 all migrated" ARGS migrate --help)
+hsfanim_cli_test(migrate_no_input EXIT 2 MATCH "hsfanim migrate: no input files" ARGS migrate)
+hsfanim_cli_test(migrate_stdout EXIT 0 MATCH "^<\\?xml version=\"1.0\" encoding=\"UTF-8\"\\?>\n<Animdef Name=\"tight\" TicksPerSecond=\"10\"" ARGS migrate -q ${hq})
+hsfanim_cli_test(migrate_stdin EXIT 0 MATCH "<stdin>:15:33: note: Active '1.7' is read by HOOPS as 1 .MIGRATE_INTEGER_VALUE." STDIN ${hq} ARGS migrate --no-source -)
+hsfanim_cli_test(migrate_json EXIT 0 MATCH "\"code\": \"MIGRATE_END_TAG\"" ARGS migrate --format=json ${hq} -o ${CMAKE_CURRENT_BINARY_DIR}/migrate_json.xml)
+hsfanim_cli_test(migrate_syntax EXIT 1 MATCH "unterminated_quote.hoops:2:17: error: unterminated quoted value of 'Name' .HOOPS_SYNTAX." ARGS migrate --no-source ${hoops}/malformed/unterminated_quote.hoops)
+hsfanim_cli_test(migrate_no_animdef EXIT 1 MATCH "error: no animation XML in this file" ARGS migrate ${hoops}/malformed/no_animdef.hsf)
+hsfanim_cli_test(migrate_missing EXIT 3 MATCH "cannot read 'missing.hoops'" ARGS migrate missing.hoops)
+hsfanim_cli_test(migrate_several_no_dir EXIT 2 MATCH "several inputs need -o DIR/" ARGS migrate ${hq} ${hoops}/writer/demo.hoops)
+hsfanim_cli_test(migrate_force_alone EXIT 2 MATCH "--force needs --in-place" ARGS migrate --force ${hq})
+hsfanim_cli_test(migrate_in_place_and_o EXIT 2 MATCH "--in-place and -o exclude each other" ARGS migrate --in-place -o x.xml ${hq})
+hsfanim_cli_test(migrate_onto_itself EXIT 2 MATCH "is the input itself; use --in-place" ARGS migrate ${hq} -o ${hq})
+hsfanim_cli_test(migrate_bad_jobs EXIT 2 MATCH "--jobs needs a number from 1 to 256" ARGS migrate -j0 ${hq})
+hsfanim_cli_test(lint_hoops_dialect EXIT 1 MATCH "note: this looks like a file written by HOOPS .*convert it with 'hsfanim migrate' .XML_HOOPS_DIALECT." ARGS lint ${hoops}/writer/demo.hoops)
+# -j over a directory, then --in-place with its backup, on copies.
+set(mig ${CMAKE_CURRENT_BINARY_DIR}/migrate)
+file(GLOB semantics_cases ${hoops}/semantics/*.hoops)
+add_test(NAME cli.migrate_setup COMMAND ${CMAKE_COMMAND} -E copy_directory ${hoops}/semantics ${mig}/all)
+add_test(NAME cli.migrate_setup_in COMMAND ${CMAKE_COMMAND} -E make_directory ${mig}/in)
+add_test(NAME cli.migrate_setup_copy COMMAND ${CMAKE_COMMAND} -E copy ${semantics_cases} ${mig}/in)
+set_tests_properties(cli.migrate_setup_copy PROPERTIES DEPENDS "cli.migrate_setup;cli.migrate_setup_in")
+hsfanim_cli_test(migrate_directory EXIT 0 MATCH "notes in 3 files \\(4 checked\\)" ARGS migrate -j2 --no-source -o ${mig}/out/ ${mig}/in)
+add_test(NAME cli.migrate_directory_same COMMAND ${CMAKE_COMMAND} -E compare_files ${mig}/out/squad_rotation.xml ${hoops}/semantics/squad_rotation.xml)
+add_test(NAME cli.migrate_in_place_clean COMMAND ${CMAKE_COMMAND} -E rm -f ${mig}/inplace.xml.bak)
+add_test(NAME cli.migrate_in_place_setup COMMAND ${CMAKE_COMMAND} -E copy ${hq} ${mig}/inplace.xml)
+set_tests_properties(cli.migrate_in_place_setup PROPERTIES DEPENDS cli.migrate_in_place_clean)
+hsfanim_cli_test(migrate_in_place EXIT 0 MATCH "MIGRATE_END_TAG" ARGS migrate --in-place ${mig}/inplace.xml)
+add_test(NAME cli.migrate_in_place_backup COMMAND ${CMAKE_COMMAND} -E compare_files ${mig}/inplace.xml.bak ${hq})
+add_test(NAME cli.migrate_in_place_result COMMAND ${CMAKE_COMMAND} -E compare_files ${mig}/inplace.xml ${hoops}/quirks/lexical.xml)
+hsfanim_cli_test(migrate_in_place_backup_exists EXIT 3 MATCH "inplace.xml.bak': the backup exists .--force overwrites it." ARGS migrate --in-place ${mig}/inplace.xml)
+set_tests_properties(cli.migrate_directory PROPERTIES DEPENDS cli.migrate_setup_copy)
+set_tests_properties(cli.migrate_directory_same PROPERTIES DEPENDS cli.migrate_directory)
+set_tests_properties(cli.migrate_in_place PROPERTIES DEPENDS cli.migrate_in_place_setup)
+set_tests_properties(cli.migrate_in_place_backup cli.migrate_in_place_result cli.migrate_in_place_backup_exists
+                     PROPERTIES DEPENDS cli.migrate_in_place)
+set_tests_properties(cli.migrate_in_place_backup_exists PROPERTIES DEPENDS "cli.migrate_in_place_backup;cli.migrate_in_place_result")

@@ -56,6 +56,7 @@ hsfanim_fuzz_target(fuzz_item_parser LIBS hsfanim::model SEEDS ${xml_seeds})
 hsfanim_fuzz_target(fuzz_compile LIBS hsfanim::lower hsfanim::rt SEEDS ${xml_seeds})
 # The frozen binaries are its seeds; the regress/ directory holds past crashers.
 hsfanim_fuzz_target(fuzz_runtime LIBS hsfanim::rt SEEDS ${PROJECT_SOURCE_DIR}/corpus/binary SUFFIX .hsfa)
+hsfanim_fuzz_target(fuzz_migrate LIBS hsfanim::hoops hsfanim::model SEEDS ${PROJECT_SOURCE_DIR}/corpus/hoops SUFFIX .hoops)
 
 # The list of targets, for .ci/fuzz-smoke: one name per line.
 get_property(targets GLOBAL PROPERTY HSFANIM_FUZZ_TARGETS)

@@ -16,3 +16,5 @@ add_test(NAME man.hsfanim-format
          COMMAND ${CMAKE_COMMAND} -DPAGE=${PROJECT_SOURCE_DIR}/man/hsfanim-format.5
                  -DXSD=${PROJECT_SOURCE_DIR}/schema/hsfanim.xsd -DGROFF=${GROFF}
                  -P ${PROJECT_SOURCE_DIR}/tests/man/check_format_page.cmake)
+hsfanim_man_test(hsfanim-decompile decompile ${PROJECT_SOURCE_DIR}/man/hsfanim-decompile.1)
+hsfanim_man_test(hsfanim-migrate migrate ${PROJECT_SOURCE_DIR}/man/hsfanim-migrate.1)

@@ -32,7 +32,10 @@
 //   - a valid case compiles, twice to identical bytes, and `hsfanim dump` of
 //     the result is compared with <case>.json (rewritten by --update; a
 //     missing one fails);
-//   - with --flatc: `flatc --json --raw-binary FBS -- <case>.hsfa` decodes it.
+//   - with --flatc: `flatc --json --raw-binary FBS -- <case>.hsfa` decodes it;
+//   - `hsfanim decompile` of the compiled file writes XML that lints with no
+//     error and no warning and compiles (default options) back to the
+//     identical bytes; a failure names the first byte that differs.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -110,6 +113,14 @@ std::string downgrade_errors(const std::string& out) {
     return options;
 }
 
+// Where two byte strings first differ (the shorter one's length when it is a prefix of the other).
+std::size_t first_difference(const std::string& a, const std::string& b) {
+    const std::size_t n = std::min(a.size(), b.size());
+    std::size_t i = 0;
+    while (i < n && a[i] == b[i]) ++i;
+    return i;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -139,7 +150,7 @@ int main(int argc, char** argv) {
     for (int i = 3; i + 1 < argc; ++i) {
         if (std::string(argv[i]) == "--only") only.insert(argv[i + 1]);
     }
-    int agreements = 0, compiled = 0, decoded = 0, lowered = 0;
+    int agreements = 0, compiled = 0, decoded = 0, lowered = 0, round_trips = 0;
     std::set<std::string> disagreeing, disagreeing_seen;  // "GROUP/case"
     for (const std::string& l : lines(read_file(corpus / "invalid" / "LOWERING_DISAGREES"))) {
         if (l[0] != '#') disagreeing.insert(l.substr(0, l.find(' ')));
@@ -270,6 +281,34 @@ int main(int argc, char** argv) {
                     }
                     ++decoded;
                 }
+                // Decompiled, the file lints clean and compiles back to itself.
+                const fs::path xml = temp / (stem + ".decompiled.xml");
+                const fs::path recompiled = temp / (stem + ".recompiled.hsfa");
+                auto [xout, xstatus] =
+                    run(quote(hsfanim) + " decompile " + quote(binary.string()) + " -o " + quote(xml.string()));
+                if (xstatus != 0 || !fs::exists(xml)) {
+                    fail(f, "decompile failed (exit " + std::to_string(xstatus) + "):\n" + xout);
+                } else {
+                    auto [lout, lstatus] = run(quote(hsfanim) + " lint --no-source --color=never " + quote(xml.string()));
+                    if (lstatus != 0 || lout.find(": error: ") != std::string::npos ||
+                        lout.find(": warning: ") != std::string::npos) {
+                        fail(f, "the decompiled XML does not lint clean:\n" + lout + "--- decompiled\n" + read_file(xml));
+                    }
+                    auto [rout, rstatus] = run(quote(hsfanim) + " compile --no-source --color=never " +
+                                               quote(xml.string()) + " -o " + quote(recompiled.string()));
+                    const std::string original = read_file(binary), again_bytes = read_file(recompiled);
+                    if (rstatus != 0 || !fs::exists(recompiled)) {
+                        fail(f, "the decompiled XML does not compile:\n" + rout + "--- decompiled\n" + read_file(xml));
+                    } else if (again_bytes != original) {
+                        fail(f, "decompiled and recompiled, it differs from the first compile from byte " +
+                                    std::to_string(first_difference(original, again_bytes)) + " (" +
+                                    std::to_string(again_bytes.size()) + " bytes recompiled, " +
+                                    std::to_string(original.size()) + " compiled)\n--- decompiled\n" +
+                                    read_file(xml));
+                    } else {
+                        ++round_trips;
+                    }
+                }
             }
 
             const fs::path golden = fs::path(f).replace_extension(".diag");
@@ -328,6 +367,7 @@ int main(int argc, char** argv) {
               << lowered << " invalid compiled with their errors downgraded";
     if (!xmllint.empty()) std::cout << ", " << agreements << " XSD verdicts compared with xmllint";
     if (!flatc.empty()) std::cout << ", " << decoded << " decoded by flatc";
+    std::cout << ", " << round_trips << " decompiled and recompiled to the same bytes";
     if (update) std::cout << ", " << updated << " goldens written";
     std::cout << '\n';
     return failures == 0 ? 0 : 1;

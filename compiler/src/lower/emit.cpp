@@ -8,7 +8,9 @@
 // storage the same way on every run; defaults are not written
 // (ForceDefaults(false)) and neither are empty vectors or empty strings;
 // padding is zeroed by the builder. The integrity trailer
-// (runtime-min/include/hsfanim/rt/integrity.h) is appended last.
+// (runtime-min/include/hsfanim/rt/integrity.h) is appended last. The format
+// minor is the lowest that the file's features need: 1.0 without quantized
+// keys (so exact output is byte for byte what it was before 1.1), 1.1 with.
 #include <string>
 #include <vector>
 
@@ -25,20 +27,42 @@ class Emitter {
 public:
     Emitter() : fbb_(4096) { fbb_.ForceDefaults(false); }
 
-    std::vector<std::uint8_t> run(const Plan& plan) {
-        const auto name = str(plan.name);
-        const auto version = str(plan.version);
-        const auto vendor = str(plan.vendor);
-        const auto file = str(plan.file);
-        const auto strings = strings_vector(plan.strings);
-        const auto targets = tables(plan.targets, [&](const PlanTarget& t) { return target(t); });
-        const auto timelines = tables(plan.timelines, [&](const PlanTimeline& t) { return timeline(t); });
-        const auto interpolators =
-            tables(plan.interpolators, [&](const PlanInterpolator& i) { return interpolator(i); });
-        const auto animations = tables(plan.animations, [&](const PlanAnimation& a) { return animation(a); });
-        const auto sensors = tables(plan.sensors, [&](const PlanSensor& s) { return sensor(s); });
+    std::vector<std::uint8_t> run(const Plan& plan, SectionSizes& sizes) {
+        // Each section's bytes are what the builder grew by while writing it
+        // (it writes back to front, so growth is exactly what was added).
+        const auto section = [&](std::size_t& into, auto&& make) {
+            const std::size_t before = fbb_.GetSize();
+            auto made = make();
+            into += fbb_.GetSize() - before;
+            return made;
+        };
+        std::size_t interpolator_bytes = 0;
+        const auto name = section(sizes.strings, [&] { return str(plan.name); });
+        const auto version = section(sizes.strings, [&] { return str(plan.version); });
+        const auto vendor = section(sizes.strings, [&] { return str(plan.vendor); });
+        const auto file = section(sizes.strings, [&] { return str(plan.file); });
+        const auto strings = section(sizes.strings, [&] { return strings_vector(plan.strings); });
+        const auto targets = section(sizes.targets, [&] {
+            return tables(plan.targets, [&](const PlanTarget& t) { return target(t); });
+        });
+        const auto timelines = section(sizes.timelines, [&] {
+            return tables(plan.timelines, [&](const PlanTimeline& t) { return timeline(t); });
+        });
+        const auto interpolators = section(interpolator_bytes, [&] {
+            return tables(plan.interpolators,
+                          [&](const PlanInterpolator& i) { return interpolator(i, sizes); });
+        });
+        // Key vectors were counted apart while the interpolators were written.
+        sizes.interpolators += interpolator_bytes - sizes.keys_exact - sizes.keys_quantized;
+        const auto animations = section(sizes.animations, [&] {
+            return tables(plan.animations, [&](const PlanAnimation& a) { return animation(a); });
+        });
+        const auto sensors = section(sizes.sensors, [&] {
+            return tables(plan.sensors, [&](const PlanSensor& s) { return sensor(s); });
+        });
+        const std::size_t body = fbb_.GetSize();
 
-        const fb::FormatVersion format(format_major, format_minor);
+        const fb::FormatVersion format(format_major, format_minor_of(plan));
         fb::DocumentBuilder b(fbb_);
         b.add_format_version(&format);
         b.add_name(name);
@@ -54,6 +78,8 @@ public:
         b.add_animations(animations);
         b.add_sensors(sensors);
         fb::FinishDocumentBuffer(fbb_, b.Finish());
+        sizes.header = fbb_.GetSize() - body;
+        sizes.trailer = rt::trailer_size;
         const std::uint8_t* data = fbb_.GetBufferPointer();
         std::vector<std::uint8_t> out(data, data + fbb_.GetSize());
         out.resize(out.size() + rt::trailer_size);
@@ -115,9 +141,18 @@ private:
         return fb::CreateTimeline(fbb_, ticks, modifiers, tcb);
     }
 
-    fbs::Offset<fb::Interpolator> interpolator(const PlanInterpolator& i) {
+    fbs::Offset<fb::Interpolator> interpolator(const PlanInterpolator& i, SectionSizes& sizes) {
         const auto name = str(i.name);
-        const auto values = scalars(i.values);
+        // Either the exact floats or the quantized keys (plan.h).
+        const bool quantized = i.quant_bits != 0;
+        std::size_t before = fbb_.GetSize();
+        const auto values = quantized ? 0 : scalars(i.values);
+        sizes.keys_exact += fbb_.GetSize() - before;
+        before = fbb_.GetSize();
+        const auto quant_min = quantized ? scalars(i.quant_min) : 0;
+        const auto quant_step = quantized ? scalars(i.quant_step) : 0;
+        const auto quant_keys = quantized ? scalars(i.quant_keys) : 0;
+        sizes.keys_quantized += fbb_.GetSize() - before;
         const auto strings = scalars(i.strings);
         const auto modifiers = structs(i.mods.modifiers);
         const auto tcb = structs(i.mods.tcb);
@@ -133,7 +168,8 @@ private:
         return fb::CreateInterpolator(fbb_, i.kind, name, i.key_count, i.keys_per_tick, values, strings,
                                       modifiers, tcb, spins, i.axis ? &*i.axis : nullptr, i.follow_path,
                                       i.direction ? &*i.direction : nullptr, i.color_component, geom_types,
-                                      i.trail_type, trail_color, i.trail_weight, trail_style, i.use_findex);
+                                      i.trail_type, trail_color, i.trail_weight, trail_style, i.use_findex,
+                                      i.quant_bits, quant_min, quant_step, quant_keys);
     }
 
     fbs::Offset<fb::Animation> animation(const PlanAnimation& a) {
@@ -166,8 +202,11 @@ private:
 
 }  // namespace
 
-std::vector<std::uint8_t> emit(const Plan& plan) {
-    return Emitter().run(plan);
+std::vector<std::uint8_t> emit(const Plan& plan, SectionSizes* sizes) {
+    SectionSizes counted;
+    std::vector<std::uint8_t> out = Emitter().run(plan, counted);
+    if (sizes != nullptr) *sizes = counted;
+    return out;
 }
 
 }  // namespace hsfanim::lower

@@ -1,17 +1,63 @@
 #include "hsfanim/lower/lower.h"
 
 #include "plan.h"
+#include "quantize.h"
 #include "refusal.h"
 
 namespace hsfanim::lower {
+namespace {
+
+// A quantized file that is not smaller than the exact one is not worth
+// shipping (quantize.cpp decides track by track, but which vtables the
+// builder shares is known only for the whole file): the exact one is
+// returned then, and every track is reported as kept exact for its size.
+void keep_exact_if_smaller(Plan& plan, std::vector<std::uint8_t>& out, SectionSizes& sizes,
+                           std::vector<TrackReport>& tracks) {
+    std::vector<std::uint8_t> bits;
+    bits.reserve(plan.interpolators.size());
+    for (PlanInterpolator& i : plan.interpolators) {
+        bits.push_back(i.quant_bits);
+        i.quant_bits = 0;
+    }
+    SectionSizes exact_sizes;
+    std::vector<std::uint8_t> exact = emit(plan, &exact_sizes);
+    if (exact.size() <= out.size()) {
+        out = std::move(exact);
+        sizes = exact_sizes;
+        for (TrackReport& t : tracks) {
+            if (t.outcome != TrackReport::Outcome::quantized) continue;
+            t.outcome = TrackReport::Outcome::not_smaller;
+            t.bits = 0;
+            t.max_error = 0;
+            t.bytes = t.exact_bytes;
+        }
+        return;
+    }
+    for (std::size_t i = 0; i < bits.size(); ++i) plan.interpolators[i].quant_bits = bits[i];
+}
+
+}  // namespace
 
 std::optional<std::vector<std::uint8_t>> lower(const model::Document& doc, const check::Resolved& resolved,
-                                               const LowerOptions& options, diag::DiagnosticSink& sink) {
-    (void)options;
+                                               const LowerOptions& options, diag::DiagnosticSink& sink,
+                                               LowerReport* report) {
     Refusal refusal(doc, sink);
-    const Plan plan = make_plan(doc, resolved, refusal);
+    Plan plan = make_plan(doc, resolved, refusal);
     if (refusal.refused()) return std::nullopt;
-    return emit(plan);
+    std::vector<TrackReport> tracks;
+    if (options.quantize.enabled) quantize(plan, options.quantize, tracks);
+    SectionSizes sizes;
+    std::vector<std::uint8_t> out = emit(plan, &sizes);
+    if (options.quantize.enabled && !options.quantize.even_if_larger &&
+        format_minor_of(plan) != format_minor) {
+        keep_exact_if_smaller(plan, out, sizes, tracks);
+    }
+    if (report != nullptr) {
+        report->format_minor = format_minor_of(plan);
+        report->sections = sizes;
+        report->tracks = std::move(tracks);
+    }
+    return out;
 }
 
 }  // namespace hsfanim::lower

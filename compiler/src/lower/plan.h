@@ -12,6 +12,7 @@
 
 #include "hsfanim/check/resolve.h"
 #include "hsfanim/fb/hsfanim_generated.h"
+#include "hsfanim/lower/lower.h"
 #include "refusal.h"
 
 namespace hsfanim::lower {
@@ -66,6 +67,12 @@ struct PlanInterpolator {
     std::int32_t trail_weight = 1;
     std::string trail_style;
     bool use_findex = false;
+    // Quantized keys (quantize.cpp). quant_bits 0: the keys are `values`;
+    // otherwise they are quant_*, and `values` (kept as the exact fallback)
+    // is not written.
+    std::uint8_t quant_bits = 0;
+    std::vector<float> quant_min, quant_step;
+    std::vector<std::uint8_t> quant_keys;
 };
 
 struct PlanAnimation {
@@ -135,7 +142,17 @@ struct Plan {
 /// to `refusal`; the plan is meaningless once refusal.refused().
 [[nodiscard]] Plan make_plan(const model::Document& doc, const check::Resolved& resolved, Refusal& refusal);
 
-/// Serialises a plan into a finished "HSFA" FlatBuffer (emit.cpp).
-[[nodiscard]] std::vector<std::uint8_t> emit(const Plan& plan);
+/// The format minor a plan needs: the lowest whose features it uses.
+[[nodiscard]] inline std::uint16_t format_minor_of(const Plan& plan) {
+    for (const PlanInterpolator& i : plan.interpolators) {
+        if (i.quant_bits != 0) return format_minor_quantized;
+    }
+    return format_minor;
+}
+
+/// Serialises a plan into a finished "HSFA" FlatBuffer followed by its
+/// integrity trailer (emit.cpp); with `sizes`, records the bytes of each
+/// section.
+[[nodiscard]] std::vector<std::uint8_t> emit(const Plan& plan, SectionSizes* sizes = nullptr);
 
 }  // namespace hsfanim::lower

@@ -30,8 +30,8 @@ void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
-TEST_CASE("rt: no allocation across thousands of frames, seeks, events and controls") {
-    rt_test::Played p(
+namespace {
+const char* kDoc =
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Animdef TicksPerSecond=\"30\">\n"
         "<TargetObject Name=\"d\" Path=\"SPATH:MODEL/door\" Pivot=\"1 0 0\"/>\n"
         "<Animation Name=\"a\" Target=\"TOB:d\" Loop=\"1\" RLoop=\"1\" AccelTime=\"3\" DecelTime=\"3\">"
@@ -50,9 +50,13 @@ TEST_CASE("rt: no allocation across thousands of frames, seeks, events and contr
         "<Action Type=\"DOACTION\" Value=\"x\"/></Sensor>\n"
         "<Sensor Name=\"f\"><Condition Target=\"ANIM:b\" Event=\"ONANIMFINISHED\"/>"
         "<Action Target=\"ANIM:b\" Type=\"ACTIVATE\" Value=\"5\"/></Sensor>\n"
-        "</Animdef>\n");
-    hsfanim::rt::Player& player = *p;
+        "</Animdef>\n";
+
+// Plays `player` for thousands of frames, seeks and controls; returns the
+// allocations made meanwhile.
+long play_counting(hsfanim::rt::Player& player) {
     double sink = 0;
+    allocations = 0;
     counting = true;
     for (int frame = 0; frame < 5000; ++frame) {
         player.advance(1.0 / 60);
@@ -66,6 +70,33 @@ TEST_CASE("rt: no allocation across thousands of frames, seeks, events and contr
     player.reset(1);
     player.restart(1);
     counting = false;
-    CHECK(allocations.load() == 0);
     CHECK(sink == sink);  // keeps the reads
+    return allocations.load();
+}
+}  // namespace
+
+TEST_CASE("rt: no allocation across thousands of frames, seeks, events and controls") {
+    rt_test::Played p(kDoc);
+    CHECK(play_counting(*p) == 0);
+}
+
+TEST_CASE("rt: no allocation playing quantized keys") {
+    hsfanim::diag::DiagnosticSink sink(hsfanim::diag::SinkOptions{});
+    auto doc = hsfanim::model::load(kDoc, "t.xml", hsfanim::model::LoadOptions{}, sink);
+    REQUIRE(doc.has_value());
+    (void)hsfanim::check::check(*doc, hsfanim::check::CheckOptions{}, sink);
+    REQUIRE(!sink.has_errors());
+    hsfanim::lower::LowerOptions options;
+    options.quantize.enabled = true;
+    options.quantize.bits = 11;
+    options.quantize.even_if_larger = true;  // every Pos, QuatRot, Color, Trail and AxisRot track
+    const auto bytes = hsfanim::lower::lower(*doc, hsfanim::check::resolve(*doc), options, sink);
+    REQUIRE(bytes.has_value());
+    hsfanim::rt::Error e;
+    auto program = hsfanim::rt::Program::open(bytes->data(), bytes->size(), &e);
+    REQUIRE_MESSAGE(program.has_value(), e.message);
+    CHECK(program->minor_version() == hsfanim::lower::format_minor_quantized);
+    auto player = hsfanim::rt::Player::create(*program);
+    REQUIRE(player.has_value());
+    CHECK(play_counting(*player) == 0);
 }

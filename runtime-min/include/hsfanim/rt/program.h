@@ -8,8 +8,9 @@
 //     on the FlatBuffer before the trailer: format_version (a newer major is refused, any minor of a known
 //     major accepted), flatbuffers::Verifier with explicit max_depth and
 //     max_tables limits, then every invariant of the schema's header comment
-//     (D1-E1: indices, counts, strides, increasing ticks, finite floats, enum
-//     ranges, the animation tree's shape). The first failure is returned as an
+//     (D1-Q4: indices, counts, strides, increasing ticks, finite floats, enum
+//     ranges, the animation tree's shape, quantized keys' lengths, bits and
+//     ranges). The first failure is returned as an
 //     Error (code and message); nothing is opened.
 //   - The bytes are not copied when `data` is 8-byte aligned: the caller's
 //     buffer must then outlive the Program and stay unchanged. A misaligned
@@ -32,7 +33,7 @@ namespace hsfanim::rt {
 
 /// The format version this runtime plays (major) and was written against (minor).
 inline constexpr std::uint16_t known_major = 1;
-inline constexpr std::uint16_t known_minor = 0;
+inline constexpr std::uint16_t known_minor = 1;  // 1.1: quantized keys (keys.h)
 
 enum class ErrorCode : std::uint8_t {
     ok = 0,

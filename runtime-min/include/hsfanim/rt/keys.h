@@ -1,0 +1,89 @@
+// runtime-min: the values of keys, exact or quantized (schema/hsfanim.fbs,
+// "Quantized keys" and invariants Q1-Q4).
+//
+// Contract:
+//   - KeyReader::read is the one decoder of key values: the player reads
+//     every key through it, and so do the tools (dump, decompile) and the
+//     compiler when it measures the error a quantization gives. What is
+//     measured is therefore exactly what plays.
+//   - Decoding is O(1) per key, allocates nothing, throws nothing.
+//   - A KeyReader made from an interpolator of an opened Program (or from
+//     parts that satisfy Q1-Q4) reads every key below key_count safely; it
+//     holds pointers into the buffer (or the parts), which must outlive it.
+#pragma once
+
+#include <cstdint>
+
+namespace hsfanim::fb {
+struct Interpolator;
+}
+
+namespace hsfanim::rt {
+
+class Program;
+
+/// The most floats a key has (a Matrix key); a buffer this long takes any key.
+inline constexpr std::uint32_t max_key_floats = 16;
+
+/// Bits of one quantized key record (Q2): stride * bits for the vector kinds,
+/// 3 + 3 * bits for quaternions (smallest-three).
+[[nodiscard]] constexpr std::uint64_t quant_record_bits(bool quaternion, std::uint32_t stride,
+                                                        unsigned bits) {
+    return quaternion ? 3 + 3 * std::uint64_t{bits} : std::uint64_t{stride} * bits;
+}
+
+/// A quantized vector component: integer `q` of a component stored as
+/// (min, step) decodes to float(min + step * q), computed in double.
+[[nodiscard]] float dequantize(float min, float step, std::uint32_t q);
+
+/// A smallest-three component: integer `q` (1 .. 2^bits - 1) of `bits`
+/// (2..15) bits decodes to (q - 2^(bits-1)) / (2^(bits-1) - 1) / sqrt(2).
+[[nodiscard]] double dequantize_small(std::uint32_t q, unsigned bits);
+
+/// A reader of one interpolator's numeric keys.
+class KeyReader {
+public:
+    KeyReader() = default;
+    /// The keys of `ip`, an interpolator of a Program that opened (verified)
+    /// with a numeric kind; string kinds give a reader of stride 0.
+    explicit KeyReader(const fb::Interpolator& ip);
+
+    /// Exact floats: key k is values[k * stride .. + stride).
+    [[nodiscard]] static KeyReader exact(const float* values, std::uint32_t stride);
+    /// Quantized vector components (stride 1 or 3): the packed records and the
+    /// per-component min and step (stride floats each).
+    [[nodiscard]] static KeyReader quantized(const std::uint8_t* packed, const float* min, const float* step,
+                                             std::uint32_t stride, unsigned bits);
+    /// Smallest-three quaternions of `bits` bits per component.
+    [[nodiscard]] static KeyReader quaternions(const std::uint8_t* packed, unsigned bits);
+
+    [[nodiscard]] std::uint32_t stride() const { return stride_; }
+    /// 0 for exact floats, else the bits per stored component.
+    [[nodiscard]] unsigned bits() const { return bits_; }
+
+    /// Writes key `key` into out[0 .. stride()). Precondition: key < the
+    /// interpolator's key_count.
+    void read(std::uint32_t key, float* out) const;
+
+private:
+    const float* values_ = nullptr;
+    const std::uint8_t* packed_ = nullptr;
+    const float* min_ = nullptr;
+    const float* step_ = nullptr;
+    std::uint32_t stride_ = 0;
+    unsigned bits_ = 0;
+    bool quaternion_ = false;
+};
+
+/// The number of floats per key of Document.interpolators[interpolator]; 0
+/// when it is out of range or has string keys.
+[[nodiscard]] std::uint32_t key_stride(const Program& program, std::uint32_t interpolator);
+
+/// Writes key `key` of Document.interpolators[interpolator] into
+/// out[0 .. key_stride()) (max_key_floats always suffice). Returns false,
+/// writing nothing, when the interpolator or key is out of range or the
+/// interpolator has string keys. Holds ('*') are not followed: this is the
+/// key as stored.
+bool key_value(const Program& program, std::uint32_t interpolator, std::uint32_t key, float* out);
+
+}  // namespace hsfanim::rt

@@ -1,0 +1,115 @@
+// Decoding keys (hsfanim/rt/keys.h; the encoding is schema/hsfanim.fbs's
+// "Quantized keys").
+//
+// The arithmetic is fixed here and nowhere else: a vector component is
+// min + step * q in double, rounded to float once; a smallest-three component
+// is (q - h) / (h - 1) / sqrt(2) with h = 2^(bits-1), and the largest
+// component sqrt(1 - sum of squares) (clamped at 0, which a verified buffer
+// never needs: Q4), all in double, each component rounded to float once.
+#include "hsfanim/rt/keys.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "hsfanim/rt/program.h"
+#include "key_layout.h"
+
+namespace hsfanim::rt {
+
+float dequantize(float min, float step, std::uint32_t q) {
+    return static_cast<float>(double{min} + double{step} * q);
+}
+
+double dequantize_small(std::uint32_t q, unsigned bits) {
+    const double h = static_cast<double>(std::uint32_t{1} << (bits - 1));
+    return (static_cast<double>(q) - h) / (h - 1) * (1 / std::numbers::sqrt2);
+}
+
+KeyReader::KeyReader(const fb::Interpolator& ip) {
+    const fb::InterpolatorKind kind = ip.kind();
+    if (layout::string_keys(kind)) return;
+    stride_ = layout::stride(kind);
+    bits_ = ip.quant_bits();
+    if (bits_ == 0) {
+        values_ = ip.values() != nullptr ? ip.values()->data() : nullptr;
+        return;
+    }
+    packed_ = ip.quant_keys()->data();
+    quaternion_ = kind == fb::InterpolatorKind::QuatRot;
+    if (!quaternion_) {
+        min_ = ip.quant_min()->data();
+        step_ = ip.quant_step()->data();
+    }
+}
+
+KeyReader KeyReader::exact(const float* values, std::uint32_t stride) {
+    KeyReader r;
+    r.values_ = values;
+    r.stride_ = stride;
+    return r;
+}
+
+KeyReader KeyReader::quantized(const std::uint8_t* packed, const float* min, const float* step,
+                               std::uint32_t stride, unsigned bits) {
+    KeyReader r;
+    r.packed_ = packed;
+    r.min_ = min;
+    r.step_ = step;
+    r.stride_ = stride;
+    r.bits_ = bits;
+    return r;
+}
+
+KeyReader KeyReader::quaternions(const std::uint8_t* packed, unsigned bits) {
+    KeyReader r;
+    r.packed_ = packed;
+    r.stride_ = 4;
+    r.bits_ = bits;
+    r.quaternion_ = true;
+    return r;
+}
+
+void KeyReader::read(std::uint32_t key, float* out) const {
+    if (bits_ == 0) {
+        const float* v = values_ + std::uint64_t{key} * stride_;
+        for (std::uint32_t i = 0; i < stride_; ++i) out[i] = v[i];
+        return;
+    }
+    std::uint64_t at = std::uint64_t{key} * quant_record_bits(quaternion_, stride_, bits_);
+    if (!quaternion_) {
+        for (std::uint32_t i = 0; i < stride_; ++i, at += bits_) {
+            out[i] = dequantize(min_[i], step_[i], layout::read_bits(packed_, at, bits_));
+        }
+        return;
+    }
+    const std::uint32_t largest = layout::read_bits(packed_, at, 2);
+    const bool negative = layout::read_bits(packed_, at + 2, 1) != 0;
+    at += 3;
+    double sum = 0;
+    for (std::uint32_t i = 0; i < 4; ++i) {
+        if (i == largest) continue;
+        const double c = dequantize_small(layout::read_bits(packed_, at, bits_), bits_);
+        at += bits_;
+        sum += c * c;
+        out[i] = static_cast<float>(c);
+    }
+    const double l = std::sqrt(std::fmax(0.0, 1.0 - sum));
+    out[largest] = static_cast<float>(negative ? -l : l);
+}
+
+std::uint32_t key_stride(const Program& program, std::uint32_t interpolator) {
+    const auto* ips = program.document().interpolators();
+    if (ips == nullptr || interpolator >= ips->size()) return 0;
+    const fb::InterpolatorKind kind = ips->Get(interpolator)->kind();
+    return layout::string_keys(kind) ? 0 : layout::stride(kind);
+}
+
+bool key_value(const Program& program, std::uint32_t interpolator, std::uint32_t key, float* out) {
+    if (key_stride(program, interpolator) == 0) return false;
+    const fb::Interpolator* ip = program.document().interpolators()->Get(interpolator);
+    if (key >= ip->key_count()) return false;
+    KeyReader(*ip).read(key, out);
+    return true;
+}
+
+}  // namespace hsfanim::rt

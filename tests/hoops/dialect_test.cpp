@@ -1,0 +1,174 @@
+// The HOOPS dialect tokenizer, the HSF block search and the migration on
+// string literals: HOOPS's quirks (hoops-mvo-reference.md §1), the inputs that
+// hang HOOPS itself (§4: keys with modifiers and no number), and the limits.
+#include <doctest/doctest.h>
+
+#include <memory>
+#include <string>
+
+#include "hsfanim/hoops/dialect.h"
+#include "hsfanim/hoops/hsf.h"
+#include "hsfanim/hoops/migrate.h"
+
+namespace {
+
+using namespace hsfanim;
+
+struct Parsed {
+    std::optional<hoops::DialectDocument> doc;
+    diag::DiagnosticSink sink;
+};
+
+std::unique_ptr<Parsed> parse(const std::string& text, hoops::DialectOptions options = {}) {
+    auto p = std::make_unique<Parsed>();
+    auto src = std::make_shared<const diag::SourceFile>("t.hoops", text);
+    p->doc = hoops::parse_dialect(src, options, p->sink);
+    p->sink.finish();
+    return p;
+}
+
+// "line:col CODE message" of the first diagnostic.
+std::string first(const diag::DiagnosticSink& sink) {
+    if (sink.diagnostics().empty()) return "";
+    const diag::Diagnostic& d = sink.diagnostics().front();
+    const auto lc = d.location.source ? d.location.source->line_col(d.location.offset) : diag::LineCol{};
+    return std::to_string(lc.line) + ":" + std::to_string(lc.col) + " " + std::string(d.id()) + " " + d.message;
+}
+
+std::string migrated(const std::string& text, diag::DiagnosticSink& sink) {
+    auto m = hoops::migrate(text, "t.hoops", {}, sink);
+    sink.finish();
+    return m ? m->xml : std::string("<failed>");
+}
+
+}  // namespace
+
+TEST_CASE("dialect: writer attributes, unquoted integers and spaces around '='") {
+    auto p = parse("<?xml version=\"1.0\" encoding = \"UTF-8\"?>\n<Animdef Name = \"d\" TicksPerSecond = 10 >\n</Animdef>\n");
+    REQUIRE(p->doc);
+    const hoops::Element& root = p->doc->roots.at(0);
+    CHECK(root.name == "Animdef");
+    REQUIRE(root.attributes.size() == 2);
+    CHECK(root.attributes[0].value == "d");
+    CHECK(root.attributes[0].quoted);
+    CHECK(root.attributes[1].value == "10");
+    CHECK(!root.attributes[1].quoted);
+}
+
+TEST_CASE("dialect: an unquoted value ends at '/', which closes the tag") {
+    auto p = parse("<Animdef><Animation Loop=1/></Animdef>");
+    REQUIRE(p->doc);
+    const hoops::Element& a = p->doc->roots.at(0).children.at(0);
+    CHECK(a.self_closing);
+    CHECK(a.attribute("Loop")->value == "1");
+}
+
+TEST_CASE("dialect: list items keep quotes and nested brackets; CR is dropped from bare tokens") {
+    auto p = parse("<Timeline>\r\n0 10\r\n</Timeline>");
+    REQUIRE(p->doc);
+    CHECK(p->doc->roots.at(0).items.at(1).text == "10");
+    auto q = parse("<PosInterpolator>[[ea] 1 2 3] \"SPATH:a b\" 7\r\n</PosInterpolator>");
+    REQUIRE(q->doc);
+    const auto& items = q->doc->roots.at(0).items;
+    REQUIRE(items.size() == 3);
+    CHECK(items[0].text == "[[ea] 1 2 3]");
+    CHECK(items[1].text == "\"SPATH:a b\"");
+    CHECK(items[2].text == "7");
+}
+
+TEST_CASE("dialect: end tags are not name-checked") {
+    auto p = parse("<Animdef><Sensor></></Whatever>");
+    REQUIRE(p->doc);
+    CHECK(p->doc->roots.at(0).end_name == "Whatever");
+    CHECK(p->doc->roots.at(0).children.at(0).end_name.empty());
+}
+
+TEST_CASE("dialect: declarations and comments are skipped to the balancing '>'") {
+    auto p = parse("<!DOCTYPE a [<!ENTITY x \"y\">]><!-- <b> --><Animdef/>");
+    REQUIRE(p->doc);
+    CHECK(p->doc->roots.at(0).name == "Animdef");
+    auto q = parse("<Animdef>\n<!-- a > b -->\n</Animdef>");
+    CHECK(!q->doc);
+    CHECK(first(q->sink).starts_with("2:8 HOOPS_SYNTAX HOOPS ends this comment here"));
+}
+
+TEST_CASE("dialect: malformed input gets a position") {
+    CHECK(first(parse("<Animdef Name = \"x >\n")->sink) == "1:17 HOOPS_SYNTAX unterminated quoted value of 'Name'");
+    CHECK(first(parse("<Animdef\tName = \"x\"/>")->sink).starts_with("1:9 HOOPS_SYNTAX a tab or line break after the tag name"));
+    CHECK(first(parse("<Animdef>\n  <A>\n")->sink) == "3:1 HOOPS_SYNTAX end of input inside '<A>'");
+    CHECK(first(parse("</Animdef>")->sink) == "1:1 HOOPS_SYNTAX end tag '</Animdef>' closes no element");
+    CHECK(first(parse("<P>[1 2 3</P>")->sink).starts_with("1:4 HOOPS_SYNTAX bracketed item without its ']' before the next '<'"));
+    CHECK(first(parse("<P>[1 2 [3]")->sink).starts_with("1:4 HOOPS_SYNTAX unterminated bracketed item"));
+    CHECK(first(parse("<A>x<B/></A>")->sink).starts_with("1:5 HOOPS_SYNTAX '<A>' holds list items and markup"));
+    CHECK(first(parse("<A B=1\tC=2/>")->sink).starts_with("1:7 HOOPS_SYNTAX the unquoted value of 'B' runs on"));
+    CHECK(first(parse("<A B/>")->sink) == "1:5 HOOPS_SYNTAX attribute 'B' has no '=' and value");
+    CHECK(first(parse("<A B= />")->sink) == "1:7 HOOPS_SYNTAX attribute 'B' has no value");
+    CHECK(first(parse("<A>\x01</A>")->sink).starts_with("1:4 HOOPS_SYNTAX control character 1"));
+    CHECK(first(parse("<A N=\"\xff\"/>")->sink).starts_with("1:7 XML_ENCODING"));
+    CHECK(first(parse("")->sink) == "1:1 HOOPS_SYNTAX no element in the input");
+    CHECK(first(parse("<")->sink) == "1:1 HOOPS_SYNTAX '<' without a tag name");
+    CHECK(first(parse("<1a/>")->sink) == "1:2 HOOPS_SYNTAX '1a' is not a name that XML can hold");
+    CHECK(first(parse("<!-- never closed")->sink).starts_with("1:1 HOOPS_SYNTAX unterminated comment"));
+}
+
+TEST_CASE("dialect: a trailing line break after an unquoted value is white space") {
+    auto p = parse("<A B=1\n/>");
+    REQUIRE(p->doc);
+    CHECK(p->doc->roots.at(0).attribute("B")->value == "1");
+}
+
+TEST_CASE("dialect: limits on depth and tokens") {
+    std::string deep;
+    for (int i = 0; i < 100; ++i) deep += "<A>";
+    hoops::DialectOptions o;
+    o.max_depth = 10;
+    CHECK(first(parse(deep, o)->sink) == "1:31 LIMIT_DEPTH elements nested 11 deep; the limit is 10");
+    o.max_depth = 64;
+    o.max_tokens = 5;
+    CHECK(first(parse("<T>1 2 3 4 5 6</T>", o)->sink).starts_with("1:12 LIMIT_TOKENS"));
+}
+
+TEST_CASE("migrate: keys with modifiers and no number, on which HOOPS hangs, are refused") {
+    for (const char* key : {"[b]", "[l]", "[[ea]]", "[ ]"}) {
+        diag::DiagnosticSink sink;
+        const std::string text = std::string("<Animdef><Animation Target=\"SPATH:a\"><Timeline>0</Timeline>"
+                                             "<PosInterpolator>") + key + "</PosInterpolator></Animation></Animdef>";
+        CHECK(migrated(text, sink) == "<failed>");
+        CHECK(first(sink).find("has modifiers but no number: HOOPS's reader loops forever") != std::string::npos);
+    }
+}
+
+TEST_CASE("migrate: integers are read as atoi reads them, flags as 0 or 1") {
+    diag::DiagnosticSink sink;
+    const std::string xml = migrated("<Animdef TicksPerSecond=\" 20x\"><Animation Active=true Loop=\"-1\" Delay=1.9/></Animdef>", sink);
+    CHECK(xml.find("TicksPerSecond=\"20\"") != std::string::npos);
+    CHECK(xml.find("Active=\"0\"") != std::string::npos);
+    CHECK(xml.find("Loop=\"1\"") != std::string::npos);  // -1 is non-zero: forever
+    CHECK(xml.find("Delay=\"1\"") != std::string::npos);
+}
+
+TEST_CASE("migrate: text is escaped to mean the characters HOOPS reads") {
+    diag::DiagnosticSink sink;
+    const std::string xml = migrated("<Animdef Vendor=\"a&quot;b<c\" Name=x\"y/>", sink);
+    CHECK(xml == "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Animdef Vendor=\"a&amp;quot;b&lt;c\" Name=\"x&quot;y\"/>\n");
+}
+
+TEST_CASE("migrate: quaternion keys get 'b' except the last and those marked") {
+    diag::DiagnosticSink sink;
+    const std::string xml = migrated("<Animdef><Animation Target=\"SPATH:a\"><Timeline>0 1 2 3 4</Timeline>"
+                                     "<QuatRotInterpolator>[ 0 0 0 1] [l 0 0 0 1] [[es 2] 0 0 0 1] [r 0 0 0 1] [0 0 0 1]"
+                                     "</QuatRotInterpolator></Animation></Animdef>", sink);
+    CHECK(xml.find(">[b 0 0 0 1] [l 0 0 0 1] [[es 2] 0 0 0 1] [b r 0 0 0 1] [0 0 0 1]<") != std::string::npos);
+}
+
+TEST_CASE("hsf: the embedded block is found from its declaration to its end tag") {
+    static constexpr char kHsf[] = ";; HSF V17 ;;\0\x7e\x10\0\0\0<?xml version=\"1.0\"?><Animdef/>junk</Animdef>\0tail";
+    const std::string hsf(kHsf, sizeof kHsf - 1);
+    CHECK(hoops::is_container(hsf));
+    const auto b = hoops::find_animation_block(hsf);
+    REQUIRE(b);
+    CHECK(hsf.substr(b->offset, b->size) == "<?xml version=\"1.0\"?><Animdef/>junk</Animdef>");
+    static constexpr char kNone[] = ";; HSF\0nothing";
+    CHECK(!hoops::find_animation_block(std::string(kNone, sizeof kNone - 1)));
+    CHECK(!hoops::is_container("<Animdef/>"));
+}

@@ -1,0 +1,400 @@
+// The changes, in the order they are made on each element (sections are
+// hoops-mvo-reference.md's):
+//   R1  repeated attributes: the last is kept (MIGRATE_DUPLICATE_ATTRIBUTE).
+//   R2  references and single quotes are kept as the characters HOOPS reads
+//       (MIGRATE_LITERAL_TEXT; the writer escapes them).
+//   R3  end tags closing an element of another name (MIGRATE_END_TAG, §1.2).
+//   R4  integer and flag attributes are written as the number HOOPS's atoi
+//       reads, flags as 0 or 1 (MIGRATE_INTEGER_VALUE, §1.1).
+//   R5  Loop other than 0 and 1 becomes 1 (MIGRATE_LOOP_FOREVER, §6.3).
+//   R6  the Animdef's Delay becomes 0; nested animations get Delay 0,
+//       Active 1, and an explicit Loop 0 where the format would inherit a
+//       looping parent's (MIGRATE_NOT_USED, §3.1, §6.2).
+//   R7  Pivot is negated (MIGRATE_PIVOT_NEGATED, §6.8).
+//   R8  quaternion keys that start a segment and have no 'l', '*', '[es N]'
+//       or other interpolation letter get 'b', squad (MIGRATE_QUAT_SQUAD,
+//       §4.2, §6.9; DECISIONS §3.4).
+//   R9  ACTIVATE of an animation becomes RESTART, a delay in Value moving
+//       to Delay (MIGRATE_ACTIVATE_RESTART, §8.3; DECISIONS §5.7).
+//   R10 ONANINIMRUNNING becomes ONANIMRUNNING (MIGRATE_EVENT_SPELLING, §8.2).
+//   R11 an Animation with InstanceOf is kept, noted, and its subtree left
+//       as written apart from R1-R3: HOOPS never reads it (§3.4 [Q]).
+// Refused (HOOPS_SYNTAX): a second top-level element, list items in a known
+// element that holds none, and a bracketed key without a number, on which
+// HOOPS's reader loops forever (§4).
+// Not changed: unknown elements and attributes (HOOPS skips them; lint
+// reports them), comments (not kept), CONTINUE, m = k*n key counts, and
+// targets that the format would inherit and HOOPS does not.
+#include "rewrite.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <climits>
+#include <cstdlib>
+#include <string_view>
+#include <unordered_map>
+
+namespace hsfanim::hoops {
+namespace {
+
+using diag::Code;
+using diag::Location;
+using diag::Offset;
+
+constexpr std::array<std::string_view, 14> kListElements = {
+    "Timeline",          "PosInterpolator",          "QuatRotInterpolator",
+    "MatrixInterpolator",                  "ColorInterpolator",        "AxisRotInterpolator",
+    "ScaleInterpolator",                   "AttSwitchInterpolator",    "VertexMorphInterpolator",
+    "ColorMorphInterpolator",              "SegSwitchInterpolator",    "SegMoveInterpolator",
+    "InstanceCreateInterpolator",          "TrailInterpolator",
+};
+constexpr std::array<std::string_view, 8> kContainers = {
+    "Animdef", "BehaviorManager", "Animation", "TargetObject",
+    "SubTarget",                 "Sensor",          "Condition", "Action",
+};
+
+bool one_of(std::string_view s, const auto& set) { return std::find(set.begin(), set.end(), s) != set.end(); }
+
+enum class Kind { integer, flag };
+struct IntegerAttribute {
+    std::string_view element, attribute;
+    Kind kind;
+};
+constexpr std::array kIntegers = {
+    IntegerAttribute{"Animdef", "TicksPerSecond", Kind::integer},
+    IntegerAttribute{"Animdef", "Delay", Kind::integer},
+    IntegerAttribute{"BehaviorManager", "TicksPerSecond", Kind::integer},
+    IntegerAttribute{"BehaviorManager", "Delay", Kind::integer},
+    IntegerAttribute{"Animation", "Loop", Kind::integer},
+    IntegerAttribute{"Animation", "Delay", Kind::integer},
+    IntegerAttribute{"Animation", "Active", Kind::flag},
+    IntegerAttribute{"TargetObject", "Collision", Kind::flag},
+    IntegerAttribute{"Sensor", "Active", Kind::flag},
+    IntegerAttribute{"Condition", "Invert", Kind::flag},
+    IntegerAttribute{"ColorMorphInterpolator", "UseFIndex", Kind::flag},
+    IntegerAttribute{"TrailInterpolator", "Weight", Kind::integer},
+};
+
+// C's atoi, without its undefined behaviour on overflow (clamped).
+long long c_atoi(std::string_view s) {
+    std::size_t i = 0;
+    while (i < s.size() && (s[i] == ' ' || (s[i] >= '\t' && s[i] <= '\r'))) ++i;
+    bool negative = false;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) negative = s[i++] == '-';
+    long long v = 0;
+    for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i) {
+        v = std::min<long long>(v * 10 + (s[i] - '0'), static_cast<long long>(INT_MAX) + 1);
+    }
+    v = negative ? -v : v;
+    return std::clamp<long long>(v, INT_MIN, INT_MAX);
+}
+
+class Rewriter {
+public:
+    Rewriter(DialectDocument& doc, diag::DiagnosticSink& sink) : doc_(doc), sink_(sink) {}
+
+    bool run() {
+        if (doc_.roots.size() > 1) {
+            return fail(doc_.roots[1].at, "a second top-level element '<" + doc_.roots[1].name +
+                                              ">': XML has one root element; enclose both in one Animdef");
+        }
+        for (Element& root : doc_.roots) {
+            if (!element(root, "/" + root.name, nullptr, 0, false)) return false;
+        }
+        return true;
+    }
+
+private:
+    Location at(Offset o) const { return Location::at(doc_.source, o); }
+    bool fail(Offset o, std::string message) {
+        sink_.report(Code::HOOPS_SYNTAX, at(o), {std::move(message)});
+        return false;
+    }
+    void note(Code c, Offset o, std::vector<std::string> args, const std::string& path) {
+        sink_.report(c, at(o), std::move(args), path);
+    }
+
+    bool element(Element& e, const std::string& path, const Element* parent, long long parent_loop, bool instance);
+    void deduplicate(Element& e, const std::string& path);
+    void literal_text(const Element& e, const std::string& path);
+    void integers(Element& e, const std::string& path);
+    void animation(Element& e, const std::string& path, const Element* parent, long long parent_loop);
+    void pivot(Element& e, const std::string& path);
+    void quaternion_keys(Element& e, const std::string& path);
+    void action(Element& e, const std::string& path);
+    bool keys_have_numbers(const Element& e);
+
+    DialectDocument& doc_;
+    diag::DiagnosticSink& sink_;
+};
+
+void Rewriter::deduplicate(Element& e, const std::string& path) {
+    std::vector<Attribute> kept;
+    for (std::size_t i = 0; i < e.attributes.size(); ++i) {
+        const Attribute& a = e.attributes[i];
+        const Attribute* last = e.attribute(a.name);
+        if (last != &a) {
+            note(Code::MIGRATE_DUPLICATE_ATTRIBUTE, a.name_at, {a.name, last->value}, path + "/@" + a.name);
+            continue;
+        }
+        kept.push_back(a);
+    }
+    e.attributes = std::move(kept);
+}
+
+// The first character or entity reference in `s`, or empty.
+std::string_view reference_in(std::string_view s) {
+    for (std::size_t i = s.find('&'); i != std::string_view::npos; i = s.find('&', i + 1)) {
+        std::size_t j = i + 1;
+        if (j < s.size() && s[j] == '#') ++j;
+        const std::size_t name = j;
+        while (j < s.size() && std::isalnum(static_cast<unsigned char>(s[j])) != 0) ++j;
+        if (j > name && j < s.size() && s[j] == ';') return s.substr(i, j + 1 - i);
+    }
+    return {};
+}
+
+void Rewriter::literal_text(const Element& e, const std::string& path) {
+    for (const Attribute& a : e.attributes) {
+        if (const std::string_view r = reference_in(a.value); !r.empty()) {
+            note(Code::MIGRATE_LITERAL_TEXT, a.value_at,
+                 {"'" + std::string(r) + "' in " + a.name + " is kept as written: HOOPS decodes no references"},
+                 path + "/@" + a.name);
+        } else if (!a.quoted && a.value.starts_with('\'')) {
+            note(Code::MIGRATE_LITERAL_TEXT, a.value_at,
+                 {"the single quotes are part of the value of " + a.name + ": HOOPS does not read them as quotes"},
+                 path + "/@" + a.name);
+        }
+    }
+    for (const Item& it : e.items) {
+        if (const std::string_view r = reference_in(it.text); !r.empty()) {
+            note(Code::MIGRATE_LITERAL_TEXT, it.at,
+                 {"'" + std::string(r) + "' in a key is kept as written: HOOPS decodes no references"}, path);
+        }
+    }
+}
+
+void Rewriter::integers(Element& e, const std::string& path) {
+    for (Attribute& a : e.attributes) {
+        for (const IntegerAttribute& spec : kIntegers) {
+            if (spec.element != e.name || spec.attribute != a.name) continue;
+            long long v = c_atoi(a.value);
+            if (spec.kind == Kind::flag) v = v > 0 ? 1 : 0;
+            const std::string read = std::to_string(v);
+            if (read != a.value) {
+                note(Code::MIGRATE_INTEGER_VALUE, a.value_at, {a.name, a.value, read}, path + "/@" + a.name);
+                a.value = read;
+            }
+        }
+    }
+}
+
+void set_attribute(Element& e, const std::string& name, std::string value) {
+    if (Attribute* a = e.attribute(name)) {
+        a->value = std::move(value);
+        return;
+    }
+    Attribute a;
+    a.name = name;
+    a.value = std::move(value);
+    a.name_at = a.value_at = e.at;
+    e.attributes.push_back(std::move(a));
+}
+
+std::string animation_label(const Element& e) {
+    const Attribute* n = e.attribute("Name");
+    return n != nullptr ? "'" + n->value + "'" : "(unnamed)";
+}
+
+void Rewriter::animation(Element& e, const std::string& path, const Element* parent, long long parent_loop) {
+    if (Attribute* loop = e.attribute("Loop"); loop != nullptr && loop->value != "0" && loop->value != "1") {
+        note(Code::MIGRATE_LOOP_FOREVER, loop->value_at, {loop->value}, path + "/@Loop");
+        loop->value = "1";
+    }
+    if (parent == nullptr || parent->name != "Animation") return;
+    if (Attribute* d = e.attribute("Delay"); d != nullptr && d->value != "0") {
+        note(Code::MIGRATE_NOT_USED, d->value_at,
+             {"Delay " + d->value + " of nested animation " + animation_label(e), "0",
+              "HOOPS ignores Delay on nested animations"},
+             path + "/@Delay");
+        d->value = "0";
+    }
+    if (Attribute* a = e.attribute("Active"); a != nullptr && a->value != "1") {
+        note(Code::MIGRATE_NOT_USED, a->value_at,
+             {"Active " + a->value + " of nested animation " + animation_label(e), "1",
+              "HOOPS ignores Active on nested animations"},
+             path + "/@Active");
+        a->value = "1";
+    }
+    if (e.attribute("Loop") == nullptr && parent_loop != 0) {
+        note(Code::MIGRATE_NOT_USED, e.at,
+             {"Loop of nested animation " + animation_label(e), "0",
+              "HOOPS does not inherit the parent's Loop; the animation plays once"},
+             path + "/@Loop");
+        set_attribute(e, "Loop", "0");
+    }
+}
+
+void Rewriter::pivot(Element& e, const std::string& path) {
+    Attribute* p = e.attribute("Pivot");
+    if (p == nullptr) return;
+    std::string_view v = p->value;
+    const bool bracketed = v.find('[') != std::string_view::npos;
+    std::vector<std::string> parts;
+    std::string cur;
+    for (const char c : v) {
+        if (c == '[' || c == ']' || c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+            if (!cur.empty()) parts.push_back(std::move(cur));
+            cur.clear();
+        } else {
+            cur += c;
+        }
+    }
+    if (!cur.empty()) parts.push_back(std::move(cur));
+    if (parts.size() != 3) return;  // lint reports it
+    bool any = false;
+    for (std::string& s : parts) {
+        char* end = nullptr;
+        const double d = std::strtod(s.c_str(), &end);
+        if (end == s.c_str() || *end != '\0') return;
+        if (d == 0) continue;
+        any = true;
+        s = s[0] == '-' ? s.substr(1) : s[0] == '+' ? "-" + s.substr(1) : "-" + s;
+    }
+    if (!any) return;
+    std::string out = parts[0] + " " + parts[1] + " " + parts[2];
+    if (bracketed) out = "[" + out + "]";
+    note(Code::MIGRATE_PIVOT_NEGATED, p->value_at, {p->value, out}, path + "/@Pivot");
+    p->value = std::move(out);
+}
+
+// Whether a quaternion key already says how its segment is interpolated.
+bool quaternion_key_marked(std::string_view item) {
+    if (item.empty() || item[0] != '[') return true;  // '*' and the like: not a key with a payload
+    std::size_t i = 1;
+    while (i < item.size()) {
+        while (i < item.size() && item[i] == ' ') ++i;
+        if (i >= item.size() || item[i] == ']') return false;
+        if (item[i] == '[') return true;  // [es N]: spins take precedence (§6.9)
+        std::size_t j = i;
+        while (j < item.size() && item[j] != ' ' && item[j] != ']' && item[j] != '[') ++j;
+        const std::string_view token = item.substr(i, j - i);
+        const char c = token[0];
+        if ((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.') return false;
+        if (token != "r") return true;  // l, b, d, t, *, ...: as written
+        i = j;
+    }
+    return false;
+}
+
+void Rewriter::quaternion_keys(Element& e, const std::string& path) {
+    std::size_t changed = 0;
+    Offset first = 0;
+    for (std::size_t k = 0; k + 1 < e.items.size(); ++k) {
+        Item& it = e.items[k];
+        if (quaternion_key_marked(it.text)) continue;
+        if (changed++ == 0) first = it.at;
+        const std::string rest = it.text.substr(1);
+        it.text = "[b" + std::string(rest.starts_with(' ') ? "" : " ") + rest;
+    }
+    if (changed > 0) {
+        note(Code::MIGRATE_QUAT_SQUAD, first,
+             {std::to_string(changed), "HOOPS plays quaternion keys without 'l' by squad, the format by SLERP"},
+             path);
+    }
+}
+
+void Rewriter::action(Element& e, const std::string& path) {
+    Attribute* type = e.attribute("Type");
+    const Attribute* target = e.attribute("Target");
+    if (type == nullptr || type->value != "ACTIVATE" || target == nullptr || !target->value.starts_with("ANIM:")) {
+        return;
+    }
+    std::string suffix;
+    if (const Attribute* value = e.attribute("Value"); value != nullptr) {
+        const long long delay = c_atoi(value->value);
+        suffix = delay != 0 ? " with Delay " + std::to_string(delay) + " (its Value)" : " (its Value is dropped)";
+        const std::string delay_text = std::to_string(delay);
+        std::erase_if(e.attributes, [](const Attribute& a) { return a.name == "Value"; });
+        if (delay != 0) set_attribute(e, "Delay", delay_text);
+    }
+    note(Code::MIGRATE_ACTIVATE_RESTART, type->value_at, {target->value, suffix}, path + "/@Type");
+    if (Attribute* t = e.attribute("Type")) t->value = "RESTART";
+}
+
+bool Rewriter::keys_have_numbers(const Element& e) {
+    if (e.name == "Timeline") return true;
+    for (const Item& it : e.items) {
+        if (it.text[0] != '[') continue;
+        const bool number = std::any_of(it.text.begin(), it.text.end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (!number && it.text.find('*') == std::string::npos && it.text.find('"') == std::string::npos) {
+            return fail(it.at, "key '" + it.text.substr(0, 40) +
+                                   "' has modifiers but no number: HOOPS's reader loops forever on it");
+        }
+    }
+    return true;
+}
+
+bool Rewriter::element(Element& e, const std::string& path, const Element* parent, long long parent_loop,
+                       bool instance) {
+    deduplicate(e, path);
+    literal_text(e, path);
+    if (!e.self_closing && !e.end_name.empty() && e.end_name != e.name) {
+        note(Code::MIGRATE_END_TAG, e.end_at, {e.end_name, e.name}, path);
+    }
+    if (!e.items.empty() && one_of(e.name, kContainers)) {
+        return fail(e.items.front().at, "'<" + e.name + ">' holds elements, not list items like '" +
+                                            e.items.front().text.substr(0, 40) + "'");
+    }
+    if (one_of(e.name, kListElements) && !keys_have_numbers(e)) return false;
+
+    long long loop = parent_loop;
+    if (e.name == "Animation" && !instance) {
+        if (const Attribute* inst = e.attribute("InstanceOf"); inst != nullptr && !inst->value.empty()) {
+            note(Code::MIGRATE_INSTANCE_IGNORED, inst->value_at, {animation_label(e), inst->value},
+                 path + "/@InstanceOf");
+            instance = true;
+        }
+    }
+    if (!instance) {
+        integers(e, path);
+        if ((e.name == "Animdef" || e.name == "BehaviorManager") && parent == nullptr) {
+            if (Attribute* d = e.attribute("Delay"); d != nullptr && d->value != "0") {
+                note(Code::MIGRATE_NOT_USED, d->value_at,
+                     {e.name + " Delay " + d->value, "0", "HOOPS stores it but never applies it"}, path + "/@Delay");
+                d->value = "0";
+            }
+        }
+        if (e.name == "Animation") {
+            animation(e, path, parent, parent_loop);
+            const Attribute* l = e.attribute("Loop");
+            loop = l != nullptr ? c_atoi(l->value) : (parent != nullptr && parent->name == "Animation" ? parent_loop : 0);
+        }
+        if (e.name == "TargetObject") pivot(e, path);
+        if (e.name == "QuatRotInterpolator") quaternion_keys(e, path);
+        if (e.name == "Action") action(e, path);
+        if (e.name == "Condition") {
+            if (Attribute* ev = e.attribute("Event"); ev != nullptr && ev->value == "ONANINIMRUNNING") {
+                note(Code::MIGRATE_EVENT_SPELLING, ev->value_at, {ev->value, "ONANIMRUNNING"}, path + "/@Event");
+                ev->value = "ONANIMRUNNING";
+            }
+        }
+    }
+    // Paths index an element among its siblings of the same name, when it has any.
+    std::unordered_map<std::string_view, std::size_t> total, seen;
+    for (const Element& c : e.children) ++total[c.name];
+    for (Element& c : e.children) {
+        const std::size_t index = ++seen[c.name];
+        const std::string child_path =
+            path + "/" + c.name + (total[c.name] > 1 ? "[" + std::to_string(index) + "]" : "");
+        if (!element(c, child_path, &e, e.name == "Animation" ? loop : 0, instance)) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+bool rewrite(DialectDocument& doc, diag::DiagnosticSink& sink) { return Rewriter(doc, sink).run(); }
+
+}  // namespace hsfanim::hoops
