@@ -264,3 +264,10 @@ set_tests_properties(cli.migrate_in_place PROPERTIES DEPENDS cli.migrate_in_plac
 set_tests_properties(cli.migrate_in_place_backup cli.migrate_in_place_result cli.migrate_in_place_backup_exists
                      PROPERTIES DEPENDS cli.migrate_in_place)
 set_tests_properties(cli.migrate_in_place_backup_exists PROPERTIES DEPENDS "cli.migrate_in_place_backup;cli.migrate_in_place_result")
+
+# corpus/examples, which the README's demo runs: no diagnostic at all, and they compile.
+set(examples ${PROJECT_SOURCE_DIR}/corpus/examples)
+hsfanim_cli_test(examples_lint_clean EXIT 0 NOMATCH "." ARGS lint -Werror ${examples})
+hsfanim_cli_test(examples_compile EXIT 0 NOMATCH "." ARGS compile --check -Werror ${examples})
+hsfanim_cli_test(examples_button_click EXIT 0 MATCH "\"tick\": 30, .*\"SPATH:MODEL/yard/gate\": .\"translation\": .0, 2, 0.*\"open\": .\"running\": false, \"finished\": true"
+  ARGS play ${examples}/button.xml --events ${examples}/button.events --at 30)
