@@ -33,7 +33,10 @@ add_test(NAME hostile.regressions
 set_tests_properties(hostile.regressions PROPERTIES LABELS "hostile" TIMEOUT 60)
 
 # Atomic output of compile under injected failures and kills (strace).
-if(STRACE)
+# Not in sanitizer builds: LeakSanitizer cannot run under ptrace, and the
+# injected write errors hit the sanitizers' own reports; the system calls
+# of the write are the same in the plain build, which runs it.
+if(STRACE AND NOT HSFANIM_SANITIZE)
   add_test(NAME hostile.atomic_output
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atomic_output.sh $<TARGET_FILE:hsfanim> ${STRACE}
                    ${CMAKE_CURRENT_BINARY_DIR}/work/atomic_output
