@@ -9,6 +9,7 @@ add_library(hsfanim_rt STATIC
   src/quat.cpp
   src/keys.cpp
   src/channels.cpp
+  src/camera.cpp
   src/sensors.cpp
   src/player.cpp)
 add_library(hsfanim::rt ALIAS hsfanim_rt)

@@ -22,6 +22,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -96,7 +97,23 @@ json str(const rt::Program& p, std::uint32_t i) {
     return std::string(p.string(i));
 }
 
+using Members = std::vector<std::pair<std::string, json>>;
+
 // "a": 1 with ": " and ", " separators, on one line.
+void write(std::ostream& out, const json& j);
+
+void write(std::ostream& out, const Members& members) {
+    out << '{';
+    bool first = true;
+    for (const auto& [k, v] : members) {
+        if (!first) out << ", ";
+        first = false;
+        out << json(k).dump() << ": ";
+        write(out, v);
+    }
+    out << '}';
+}
+
 void write(std::ostream& out, const json& j) {
     if (j.is_object()) {
         out << '{';
@@ -341,13 +358,16 @@ int run_play(int argc, char** argv) {
             player->post(ev.event, ev.target);
         }
         player->advance_ticks(t - player->tick());
-        json line;
-        line["tick"] = num(t);
-        line["seconds"] = num(t / tps);
-        json targets = json::object();
-        for (std::uint32_t i = 0; i < program->target_count(); ++i) targets[path_of(*program, i)] = target_json(*program, *player, i);
-        line["targets"] = targets;
-        json anims = json::object();
+        // Targets and animations are written as lists of members, not as
+        // json objects: an ordered_json object finds a key in linear time,
+        // which made large documents quadratic.
+        const json tick = num(t), seconds = num(t / tps);
+        Members targets, anims;
+        targets.reserve(program->target_count());
+        for (std::uint32_t i = 0; i < program->target_count(); ++i) {
+            targets.emplace_back(path_of(*program, i), target_json(*program, *player, i));
+        }
+        anims.reserve(program->animation_count());
         for (std::uint32_t i = 0; i < program->animation_count(); ++i) {
             const rt::AnimationState& a = player->animation(i);
             std::string name(program->animation_name(i));
@@ -358,9 +378,8 @@ int run_play(int argc, char** argv) {
                 aj["instance"] = json::array({str(*program, a.instance[0]), str(*program, a.instance[1]),
                                               str(*program, a.instance[2])});
             }
-            anims[name] = aj;
+            anims.emplace_back(std::move(name), std::move(aj));
         }
-        line["animations"] = anims;
         json actions = json::array();
         for (const rt::HostAction& h : player->actions()) {
             json aj{{"type", h.type_name}, {"target", h.target != rt::none ? path_of(*program, h.target) : h.target_text},
@@ -368,22 +387,30 @@ int run_play(int argc, char** argv) {
             actions.push_back(aj);
         }
         player->clear_actions();
-        line["actions"] = actions;
         if (format == "json") {
-            write(out, line);
-            out << '\n';
+            out << "{\"tick\": ";
+            write(out, tick);
+            out << ", \"seconds\": ";
+            write(out, seconds);
+            out << ", \"targets\": ";
+            write(out, targets);
+            out << ", \"animations\": ";
+            write(out, anims);
+            out << ", \"actions\": ";
+            write(out, actions);
+            out << "}\n";
         } else {
-            out << "tick " << line["tick"].dump() << " (" << line["seconds"].dump() << " s)\n";
-            for (const auto& [path, s] : line["targets"].items()) {
+            out << "tick " << tick.dump() << " (" << seconds.dump() << " s)\n";
+            for (const auto& [path, s] : targets) {
                 out << "  " << path << "  t=" << s["translation"].dump() << " r=" << s["rotation"].dump()
                     << " s=" << s["scale"].dump() << (s["visible"].get<bool>() ? "" : " hidden") << '\n';
             }
-            for (const auto& [name, a] : line["animations"].items()) {
+            for (const auto& [name, a] : anims) {
                 out << "  ANIM:" << name << "  position " << a["position"].dump()
                     << (a["running"].get<bool>() ? " running" : "") << (a["finished"].get<bool>() ? " finished" : "")
                     << '\n';
             }
-            for (const json& a : line["actions"]) {
+            for (const json& a : actions) {
                 out << "  action " << a["type"].get<std::string>() << " " << a["value"].get<std::string>() << '\n';
             }
         }

@@ -42,14 +42,28 @@ using fb::Curve;
 using fb::InterpolatorKind;
 using fb::KeyFlags;
 
-fb::Modifier modifier(const fb::Interpolator* ip, std::uint32_t k) {
-    if (ip->modifiers() == nullptr) return fb::Modifier();
-    return *ip->modifiers()->Get(k);
-}
-
 bool has(fb::Modifier m, KeyFlags f) { return (m.flags() & f) != KeyFlags::NONE; }
 
 bool linear_like(Curve c) { return c == Curve::Default || c == Curve::Linear || c == Curve::FollowLinear; }
+
+// The timeline entry whose interval holds key k's segment, or none past the last interval.
+std::uint32_t entry_of(const Player::State& s, const Channel& c, std::uint32_t k) {
+    const Anim& a = s.anims[c.animation];
+    const std::uint32_t e = k / c.ip->keys_per_tick();
+    return a.tl_mods != nullptr && std::size_t{e} + 1 < a.ticks.size() ? e : none;
+}
+
+// Key k's modifier as it plays: the curve is the key's own (the key's, else
+// its interpolator's Modifiers: resolved by the compiler), else the curve of
+// the timeline entry its segment lies in (DECISIONS §3.3: keyframe, then
+// interpolator default, then timeline); the flags are the key's.
+fb::Modifier modifier(const Player::State& s, const Channel& c, std::uint32_t k) {
+    const fb::Modifier own = c.mods == nullptr ? fb::Modifier() : c.mods[k];
+    if (own.curve() != Curve::Default) return own;
+    const std::uint32_t e = entry_of(s, c, k);
+    if (e == none) return own;
+    return fb::Modifier(s.anims[c.animation].tl_mods[e].curve(), own.flags());
+}
 
 // The effective value of key j (its stride components), following '*' back
 // to key 0. Every key value the player uses is read here, through the one
@@ -77,10 +91,17 @@ double key_time(const Player::State& s, const Channel& c, std::uint32_t j) {
     return time_of(s.anims[c.animation].ticks, static_cast<double>(j) / c.ip->keys_per_tick());
 }
 
-TcbParams tcb(const fb::Interpolator* ip, std::uint32_t k) {
-    if (ip->tcb() == nullptr) return {};
-    const fb::Tcb* t = ip->tcb()->Get(k);
-    return {t->tension(), t->continuity(), t->bias()};
+TcbParams tcb(const fb::Tcb* t) { return t == nullptr ? TcbParams{} : TcbParams{t->tension(), t->continuity(), t->bias()}; }
+
+// Key k's TCB parameters: its own when its own curve is `t`, else its timeline entry's.
+TcbParams tcb(const Player::State& s, const Channel& c, std::uint32_t k) {
+    const fb::Interpolator* ip = c.ip;
+    if (c.mods != nullptr && c.mods[k].curve() != Curve::Default) {
+        return ip->tcb() == nullptr ? TcbParams{} : tcb(ip->tcb()->Get(k));
+    }
+    const Anim& a = s.anims[c.animation];
+    const std::uint32_t e = entry_of(s, c, k);
+    return e == none || a.tl_tcb == nullptr ? TcbParams{} : tcb(&a.tl_tcb[e]);
 }
 
 // A numeric channel (stride 1 or 3) at key segment (k, s): `out` gets `n` components.
@@ -93,7 +114,7 @@ void numeric(const Player::State& st, const Channel& c, KeySegment ks, double* o
         return;
     }
     const std::uint32_t k = ks.k;
-    const fb::Modifier mod = modifier(ip, k);
+    const fb::Modifier mod = modifier(st, c, k);
     double s = ks.s;
     if (has(mod, KeyFlags::Ease)) s = ease(s);
     const Curve curve = mod.curve();
@@ -108,14 +129,14 @@ void numeric(const Player::State& st, const Channel& c, KeySegment ks, double* o
         return;
     }
     // Hermite, Tcb, Follow.
-    const bool prev_ok = k > 0 && !linear_like(modifier(ip, k - 1).curve());
-    const bool next_ok = k + 2 < m && !linear_like(modifier(ip, k + 1).curve());
+    const bool prev_ok = k > 0 && !linear_like(modifier(st, c, k - 1).curve());
+    const bool next_ok = k + 2 < m && !linear_like(modifier(st, c, k + 1).curve());
     const double t1 = key_time(st, c, k), t2 = key_time(st, c, k + 1);
     const double d0 = k > 0 ? t1 - key_time(st, c, k - 1) : 0;
     const double d2 = k + 2 < m ? key_time(st, c, k + 2) - t2 : 0;
     const bool tcb_curve = curve == Curve::Tcb;
-    const TcbParams a = tcb_curve ? tcb(ip, k) : TcbParams{};
-    const TcbParams b = tcb_curve ? tcb(ip, k + 1) : TcbParams{};
+    const TcbParams a = tcb_curve ? tcb(st, c, k) : TcbParams{};
+    const TcbParams b = tcb_curve ? tcb(st, c, k + 1) : TcbParams{};
     const Key before = prev_ok ? key_value(c, k - 1) : from;
     const Key after = next_ok ? key_value(c, k + 2) : to;
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -133,12 +154,12 @@ Quat key_quat(const Channel& c, std::uint32_t j) {
             static_cast<float>(q.v[3])};
 }
 
-Quat quaternion(const Channel& c, KeySegment ks) {
+Quat quaternion(const Player::State& st, const Channel& c, KeySegment ks) {
     const fb::Interpolator* ip = c.ip;
     const std::uint32_t m = ip->key_count();
     if (ks.last || m == 1) return key_quat(c, ks.last ? std::min(ks.k, m - 1) : 0);
     const std::uint32_t k = ks.k;
-    const fb::Modifier mod = modifier(ip, k);
+    const fb::Modifier mod = modifier(st, c, k);
     double s = ks.s;
     if (has(mod, KeyFlags::Ease)) s = ease(s);
     Quat qa = key_quat(c, k), qb = key_quat(c, k + 1);
@@ -155,18 +176,49 @@ Quat quaternion(const Channel& c, KeySegment ks) {
     return slerp(qa, qb, s);
 }
 
+// The velocity curve of a `b` or `t` timeline entry k: the timeline
+// position as a function of time is the §6.6 Hermite segment through the
+// positions p_j = j at the ticks t_j (neighbours replaced where the
+// neighbouring entry is linear, timing correction by the tick durations),
+// fraction f of interval k to the fraction of position. Its tangents are at
+// most 2 for `b` (Catmull-Rom with timing correction), so the position never
+// runs backwards there; extreme TCB parameters may overshoot, as in space.
+double velocity_spline(const Anim& a, std::uint32_t k, double f, Curve curve) {
+    const std::size_t n = a.ticks.size();
+    const auto linear_entry = [&](std::size_t e) { return linear_like(a.tl_mods[e].curve()); };
+    const double p1 = k, p2 = k + 1.0;
+    const double p0 = k > 0 && !linear_entry(k - 1) ? p1 - 1 : p1;
+    const double p3 = k + 2 < n && !linear_entry(k + 1) ? p2 + 1 : p2;
+    const double d0 = k > 0 ? static_cast<double>(a.ticks[k]) - a.ticks[k - 1] : 0;
+    const double d1 = static_cast<double>(a.ticks[k + 1]) - a.ticks[k];
+    const double d2 = k + 2 < n ? static_cast<double>(a.ticks[k + 2]) - a.ticks[k + 1] : 0;
+    const bool tcb_curve = curve == Curve::Tcb && a.tl_tcb != nullptr;
+    const TcbParams ta = tcb_curve ? tcb(&a.tl_tcb[k]) : TcbParams{};
+    const TcbParams tb = tcb_curve ? tcb(&a.tl_tcb[k + 1]) : TcbParams{};
+    const Tangents t = kb_tangents(p0, p1, p2, p3, ta, tb, d0, d1, d2, true);
+    return hermite(p1, p2, t.out, t.in, f) - p1;
+}
+
 // The key segment of a channel at `position` (ticks within the timeline);
-// false before the timeline starts.
+// false before the timeline starts. The timeline entry's modifier shapes the
+// velocity curve (DECISIONS §3.3): `ea` always; its curve (`d`, `b`, `t`)
+// only where the key segment has a curve of its own, since elsewhere that
+// curve is the keys' space curve (modifier above) and acts there instead.
 bool segment_at(const Player::State& s, const Channel& c, double position, std::uint32_t& hint, KeySegment& ks) {
     const Anim& a = s.anims[c.animation];
     TimelinePos tp = locate(a.ticks, position, hint);
     if (tp.before) return false;
     hint = tp.k;
-    const fb::Timeline* tl = s.doc->timelines()->Get(static_cast<flatbuffers::uoffset_t>(a.a->timeline()));
-    if (tl->modifiers() != nullptr && tp.k + 1 < a.ticks.size()) {
-        const fb::Modifier m = *tl->modifiers()->Get(tp.k);
+    if (a.tl_mods != nullptr && tp.k + 1 < a.ticks.size()) {
+        const fb::Modifier m = a.tl_mods[tp.k];
         if (has(m, KeyFlags::Ease)) tp.f = ease(tp.f);
-        if (m.curve() == Curve::Discrete) tp.f = tp.f < 1 ? 0 : 1;
+        if (m.curve() == Curve::Discrete || m.curve() == Curve::Hermite || m.curve() == Curve::Tcb) {
+            const KeySegment linear = key_segment(tp.x(), c.ip->key_count(), c.ip->keys_per_tick());
+            const std::uint32_t k = std::min(linear.k, c.ip->key_count() - 1);
+            const bool own_curve = c.mods != nullptr && c.mods[k].curve() != Curve::Default;
+            if (own_curve && m.curve() == Curve::Discrete) tp.f = tp.f < 1 ? 0 : 1;
+            if (own_curve && m.curve() != Curve::Discrete) tp.f = velocity_spline(a, tp.k, tp.f, m.curve());
+        }
     }
     ks = key_segment(tp.x(), c.ip->key_count(), c.ip->keys_per_tick());
     return true;
@@ -179,7 +231,7 @@ std::uint32_t string_key(const Channel& c, std::uint32_t key, std::uint32_t fiel
 }
 
 void capture(Player::State& s, Channel& c) {
-    if (c.captured || !has(modifier(c.ip, 0), KeyFlags::Hold)) return;
+    if (c.captured || c.mods == nullptr || !has(c.mods[0], KeyFlags::Hold)) return;
     c.captured = true;
     const TargetState* t = c.target == none ? nullptr : &s.targets[c.target];
     switch (c.ip->kind()) {
@@ -231,7 +283,7 @@ void evaluate_channel(Player::State& s, Channel& c, double position, bool at_end
             if (t == nullptr) break;
             numeric(s, c, ks, v, 3);
             t->translation = v3(v);
-            const Curve curve = modifier(c.ip, std::min(ks.k, m - 1)).curve();
+            const Curve curve = modifier(s, c, std::min(ks.k, m - 1)).curve();
             if ((c.ip->follow_path() || curve == Curve::Follow || curve == Curve::FollowLinear) && m > 1) {
                 // Direction from 0.01 further along the parameter, wrapping to the next segment (and to 0).
                 KeySegment ahead = ks.last ? KeySegment{m - 2, 1, false} : ks;
@@ -271,7 +323,7 @@ void evaluate_channel(Player::State& s, Channel& c, double position, bool at_end
         }
         case InterpolatorKind::QuatRot:
             if (t == nullptr) break;
-            t->rotation = quaternion(c, ks);
+            t->rotation = quaternion(s, c, ks);
             break;
         case InterpolatorKind::Color:
             if (c.slot == none) break;
@@ -312,7 +364,7 @@ void evaluate_channel(Player::State& s, Channel& c, double position, bool at_end
                 ms.weight = 0;
                 break;
             }
-            const fb::Modifier mod = modifier(c.ip, ks.k);
+            const fb::Modifier mod = modifier(s, c, ks.k);
             double w = ks.s;
             if (has(mod, KeyFlags::Ease)) w = ease(w);
             if (mod.curve() == Curve::Discrete) {
@@ -339,6 +391,7 @@ void evaluate_channel(Player::State& s, Channel& c, double position, bool at_end
             break;
         }
     }
+    if (t != nullptr && c.camera != fb::CameraRole::None) camera_apply(s, c, *t);
 }
 
 }  // namespace hsfanim::rt

@@ -1,6 +1,13 @@
 // Time to positions. Decisions (beyond the header's contract):
-//   - The loop period is the animation's length measured from tick 0 (as
-//     HOOPS, §6.3): a timeline starting after 0 has a dead stretch per cycle.
+//   - A cycle runs from the first tick to the end: its period is L - t_0,
+//     not L (HOOPS measures it from tick 0 and so plays a dead stretch
+//     [0, t_0) in every cycle, a quirk, reference §6.3 [Q], DECISIONS §6).
+//     Before t_0 on the way in, nothing is applied (§6.1), as for a delay.
+//   - AccelTime and DecelTime shape the first and the last interval of the
+//     timeline (DECISIONS §5.3: "ease the first and last intervals"; the
+//     specification: "from the first to the second (or second last to last)
+//     value"), each keeping its duration, so the other intervals and the
+//     cycle are untouched. An interval that is both (two ticks) takes both.
 //   - An animation is finished on the tick it reaches the end of its last
 //     cycle (r >= total), so ONANIMFINISHED of a timeline ending at 8 fires at
 //     tick 8 (HOOPS: the first frame after it).
@@ -93,26 +100,54 @@ KeySegment key_segment(double x, std::uint32_t key_count, std::uint32_t keys_per
     return out;
 }
 
-Phase phase(double r, double length, std::uint32_t loop, bool rloop, double accel, double decel) {
+double ease_ends(double x, std::span<const std::uint32_t> ticks, double end, double accel, double decel) {
+    if (ticks.empty() || (accel <= 0 && decel <= 0)) return x;
+    const double t0 = ticks[0];
+    const std::size_t n = ticks.size();
+    const double first_end = n >= 3 ? static_cast<double>(ticks[1]) : end;  // first interval [t0, first_end]
+    const double last_start = n >= 3 ? static_cast<double>(ticks[n - 2]) : t0;  // last interval [last_start, end]
+    if (x <= t0 || x >= end) return x;
+    if (n < 3) return t0 + trapezoid(x - t0, end - t0, accel, decel);
+    if (x < first_end) {
+        const double d = first_end - t0;
+        return t0 + trapezoid(x - t0, d, std::min(accel, d), 0);
+    }
+    if (x > last_start) {
+        const double d = end - last_start;
+        return last_start + trapezoid(x - last_start, d, 0, std::min(decel, d));
+    }
+    return x;
+}
+
+Phase phase(double r, std::span<const std::uint32_t> ticks, double end, std::uint32_t loop, bool rloop, double accel,
+            double decel) {
     Phase out;
     if (r < 0) return out;
     out.started = true;
+    const double start = ticks.empty() ? 0 : ticks[0];
+    if (r < start) {  // on the way in: nothing applies yet (locate says `before`)
+        out.position = r;
+        return out;
+    }
+    const double length = end - start;
     if (length <= 0) {
         out.finished = true;
+        out.position = start;
         return out;
     }
     const double cycle = rloop ? 2 * length : length;
+    double q = r - start;
     if (loop != 1) {
         const double cycles = loop == 0 ? 1.0 : static_cast<double>(loop);
-        if (r >= cycles * cycle) {
+        if (q >= cycles * cycle) {
             out.finished = true;
-            out.position = rloop ? 0 : length;
+            out.position = rloop ? start : end;
             return out;
         }
     }
-    double q = std::fmod(r, cycle);
+    q = std::fmod(q, cycle);
     if (rloop && q > length) q = cycle - q;
-    out.position = trapezoid(q, length, accel, decel);
+    out.position = ease_ends(start + q, ticks, end, accel, decel);
     return out;
 }
 

@@ -1,14 +1,20 @@
 // Player: scheduling, the clock, controls and read-back.
 //
 // Semantics decisions taken here (DECISIONS §5, reference §6.2-§6.4):
-//   - Every animation has its own clock: it waits the Document's Delay plus
-//     its own (resolved, hence inherited) Delay from tick 0, then its relative
-//     tick starts at CurrentTick. A nested animation's clock runs only while
-//     its parent's is scheduled, so it is timed from its parent's start (its
-//     Delay counts from the same origin; an inherited Delay adds nothing).
+//   - Every animation has its own clock: a top-level one waits the
+//     Document's Delay plus its own Delay from tick 0; a nested one's clock
+//     runs only once its parent's has started (parent scheduled, its delay
+//     over), and then waits the part of its own Delay that exceeds its
+//     parent's (its Delay counts from the same origin as its parent's: an
+//     inherited Delay adds nothing, a smaller one none; the compiled Delay is
+//     resolved, so an inherited one cannot be told from an equal one). Then
+//     its relative tick starts at CurrentTick. Initial scheduling, RESET,
+//     RESTART and ACTIVATE all use this one rule (child_wait).
 //   - The length of an animation is the tick of its last key over all its
 //     interpolators (keys past the last tick extend its last interval), at
-//     least the last tick; it is the loop period.
+//     least the last tick; a cycle runs from its first tick to it (clock.h).
+//   - An animation is running from its first tick (r >= t_0) until it
+//     finishes or is stopped: before it nothing is applied (reference §6.1).
 //   - advance moves the clock in sub-steps that end exactly at every event:
 //     a delay running out, an animation reaching its end, a sensor arming, a
 //     delayed action falling due; channels are evaluated once, at the end.
@@ -34,19 +40,34 @@ using flatbuffers::uoffset_t;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+double first_tick(const Anim& a) { return a.ticks.empty() ? 0 : a.ticks[0]; }
+
+// The relative tick at which the last cycle ends (clock.h phase).
 double total_length(const Anim& a) {
     const std::uint32_t loop = a.a->loop();
-    if (loop == 1 && a.length > 0) return inf;
-    const double cycle = a.a->rloop() ? 2 * a.length : a.length;
-    return (loop == 0 ? 1.0 : static_cast<double>(loop)) * cycle;
+    const double start = first_tick(a);
+    const double length = a.length - start;
+    if (loop == 1 && length > 0) return inf;
+    const double cycle = a.a->rloop() ? 2 * length : length;
+    return start + (loop == 0 ? 1.0 : static_cast<double>(loop)) * std::max(0.0, cycle);
 }
 
 bool clock_runs(const Player::State& s, std::uint32_t i) {
-    // An animation's clock runs when it and every ancestor is scheduled.
-    for (std::int32_t j = static_cast<std::int32_t>(i); j >= 0; j = s.anims[static_cast<std::size_t>(j)].a->parent()) {
-        if (!s.anims[static_cast<std::size_t>(j)].scheduled) return false;
+    // An animation's clock runs when it is scheduled and every ancestor has started.
+    if (!s.anims[i].scheduled) return false;
+    for (std::int32_t j = s.anims[i].a->parent(); j >= 0; j = s.anims[static_cast<std::size_t>(j)].a->parent()) {
+        const Anim& p = s.anims[static_cast<std::size_t>(j)];
+        if (!p.scheduled || p.wait > 0) return false;
     }
     return true;
+}
+
+// The ticks an animation waits once its parent has started (top level: from tick 0).
+double child_wait(const Player::State& s, std::uint32_t i) {
+    const fb::Animation* a = s.anims[i].a;
+    if (a->parent() < 0) return static_cast<double>(s.doc->delay()) + a->delay();
+    const fb::Animation* p = s.anims[static_cast<std::size_t>(a->parent())].a;
+    return a->delay() > p->delay() ? static_cast<double>(a->delay() - p->delay()) : 0.0;
 }
 
 template <class F>
@@ -68,7 +89,7 @@ void evaluate(Player::State& s) {
         Anim& a = s.anims[i];
         AnimationState& o = s.out[i];
         const bool runs = clock_runs(s, i) && a.wait <= 0 && !a.finished;
-        const Phase ph = phase(runs || a.evaluate_once ? a.r : -1, a.length, a.a->loop(), a.a->rloop(),
+        const Phase ph = phase(runs || a.evaluate_once ? a.r : -1, a.ticks, a.length, a.a->loop(), a.a->rloop(),
                                a.a->accel_time(), a.a->decel_time());
         o.scheduled = a.scheduled && !a.finished;
         o.finished = a.finished;
@@ -78,7 +99,7 @@ void evaluate(Player::State& s) {
             continue;
         }
         o.position = ph.position;
-        o.running = runs && !a.finished;
+        o.running = runs && a.r >= first_tick(a);
         a.evaluate_once = false;
         if (a.a->timeline() < 0) continue;
         for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) {
@@ -100,6 +121,8 @@ bool same(const MorphState& a, const MorphState& b) { return a.from == b.from &&
 
 void begin(Player::State& s) {
     std::copy(s.targets.begin(), s.targets.end(), s.previous.begin());
+    std::copy(s.trails.begin(), s.trails.end(), s.previous_trails.begin());
+    s.previous_camera = s.camera;
     std::copy(s.colors.begin(), s.colors.end(), s.previous_colors.begin());
     std::copy(s.out.begin(), s.out.end(), s.previous_out.begin());
 }
@@ -108,6 +131,12 @@ void finish(Player::State& s) {
     for (std::size_t i = 0; i < s.colors.size(); ++i) {
         s.colors[i].changed = !same(s.colors[i].rgb, s.previous_colors[i].rgb) || s.colors[i].set != s.previous_colors[i].set;
     }
+    for (std::size_t i = 0; i < s.trails.size(); ++i) {
+        s.trails[i].changed = s.trails[i].first != s.previous_trails[i].first || s.trails[i].last != s.previous_trails[i].last;
+    }
+    const CameraState& pc = s.previous_camera;
+    s.camera.changed = !same(s.camera.position, pc.position) || !same(s.camera.target, pc.target) ||
+                       !same(s.camera.up, pc.up) || s.camera.field[0] != pc.field[0] || s.camera.field[1] != pc.field[1];
     for (std::size_t i = 0; i < s.targets.size(); ++i) {
         TargetState& t = s.targets[i];
         const TargetState& p = s.previous[i];
@@ -123,6 +152,9 @@ void finish(Player::State& s) {
         if (!same(t.color_morph, p.color_morph)) c |= changed_color_morph;
         for (std::uint32_t k = t.first_color; k < t.first_color + t.color_count; ++k) {
             if (s.colors[k].changed) c |= changed_color;
+        }
+        for (std::uint32_t k = t.first_trail; k < t.first_trail + t.trail_count; ++k) {
+            if (s.trails[k].changed) c |= changed_trail;
         }
         t.changed = c;
     }
@@ -142,6 +174,8 @@ double next_event(const Player::State& s) {
         if (!clock_runs(s, i) || a.finished) continue;
         if (a.wait > 0) {
             next = std::min(next, a.wait);
+        } else if (a.r < first_tick(a)) {
+            next = std::min(next, first_tick(a) - a.r);  // starts running (ONANIMRUNNING)
         } else {
             next = std::min(next, std::max(0.0, total_length(a) - a.r));
         }
@@ -157,8 +191,10 @@ void step(Player::State& s, double ticks) {
         const double h = std::min(remaining, next_event(s));
         s.now += h;
         remaining -= h;
-        for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
-            if (!clock_runs(s, i)) continue;
+        // Children first (they follow their parents in pre-order): a child
+        // whose parent starts at the end of this sub-step gets none of it.
+        for (std::size_t i = s.anims.size(); i-- > 0;) {
+            if (!clock_runs(s, static_cast<std::uint32_t>(i))) continue;
             Anim& a = s.anims[i];
             double d = h;
             if (a.wait > 0) {
@@ -191,14 +227,14 @@ void step(Player::State& s, double ticks) {
 
 bool anim_running(const Player::State& s, std::uint32_t anim) {
     const Anim& a = s.anims[anim];
-    return clock_runs(s, anim) && a.wait <= 0 && !a.finished;
+    return clock_runs(s, anim) && a.wait <= 0 && !a.finished && a.r >= first_tick(a);
 }
 
 void schedule_initial(Player::State& s) {
     for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
         Anim& a = s.anims[i];
         a.scheduled = a.a->active();
-        a.wait = static_cast<double>(s.doc->delay()) + a.a->delay();
+        a.wait = child_wait(s, i);
         a.r = a.a->current_tick();
         a.finished = false;
         a.evaluate_once = false;
@@ -211,10 +247,9 @@ void control_activate(Player::State& s, std::uint32_t anim, double delay) {
         control_restart(s, anim, delay);
         return;
     }
-    subtree(s, anim, [&](Anim& a, std::uint32_t) {
-        a.scheduled = true;
-        a.wait = delay;
-    });
+    // Continue: the animation waits `delay`, its descendants keep what is left of their own waits.
+    subtree(s, anim, [&](Anim& a, std::uint32_t) { a.scheduled = true; });
+    s.anims[anim].wait = delay;
 }
 
 void control_deactivate(Player::State& s, std::uint32_t anim) {
@@ -222,28 +257,30 @@ void control_deactivate(Player::State& s, std::uint32_t anim) {
     subtree(s, anim, [&](Anim& a, std::uint32_t) { a.scheduled = false; });
 }
 
-void control_reset(Player::State& s, std::uint32_t anim) {
-    if (anim >= s.anims.size()) return;
+// Rewinds the subtree: position 0, each descendant waiting child_wait again.
+void rewind(Player::State& s, std::uint32_t anim) {
     subtree(s, anim, [&](Anim& a, std::uint32_t j) {
-        a.scheduled = false;
         a.finished = false;
         a.r = 0;
-        a.wait = 0;
-        a.evaluate_once = true;
+        a.wait = j == anim ? 0 : child_wait(s, j);
         reset_channels(s, j);
+    });
+}
+
+void control_reset(Player::State& s, std::uint32_t anim) {
+    if (anim >= s.anims.size()) return;
+    rewind(s, anim);
+    subtree(s, anim, [&](Anim& a, std::uint32_t) {
+        a.scheduled = false;
+        a.evaluate_once = true;
     });
 }
 
 void control_restart(Player::State& s, std::uint32_t anim, double delay) {
     if (anim >= s.anims.size()) return;
-    const double base = s.anims[anim].a->delay();
-    subtree(s, anim, [&](Anim& a, std::uint32_t j) {
-        a.scheduled = true;
-        a.finished = false;
-        a.r = 0;
-        a.wait = delay + std::max(0.0, static_cast<double>(a.a->delay()) - base);
-        reset_channels(s, j);
-    });
+    rewind(s, anim);
+    subtree(s, anim, [&](Anim& a, std::uint32_t) { a.scheduled = true; });
+    s.anims[anim].wait = delay;
 }
 
 // ---- Player ----------------------------------------------------------------------------------
@@ -284,6 +321,9 @@ std::optional<Player> Player::create(const Program& program) {
         if (fa->timeline() >= 0) {
             const auto* ticks = d.timelines()->Get(static_cast<uoffset_t>(fa->timeline()))->ticks();
             a.ticks = std::span<const std::uint32_t>(ticks->data(), ticks->size());
+            const fb::Timeline* tl = d.timelines()->Get(static_cast<uoffset_t>(fa->timeline()));
+            if (tl->modifiers() != nullptr) a.tl_mods = tl->modifiers()->Get(0);
+            if (tl->tcb() != nullptr) a.tl_tcb = tl->tcb()->Get(0);
             a.length = a.ticks.back();
         }
         for (std::uint32_t k = 0; k < fa->interpolator_count(); ++k, ++c) {
@@ -293,17 +333,24 @@ std::optional<Player> Player::create(const Program& program) {
             if (ch.ip->modifiers() != nullptr) ch.mods = ch.ip->modifiers()->Get(0);
             ch.keys = KeyReader(*ch.ip);
             ch.target = fa->target() < 0 ? none : static_cast<std::uint32_t>(fa->target());
+            if (ch.target != none) ch.camera = d.targets()->Get(ch.target)->camera();
             const double last = time_of(a.ticks, static_cast<double>(ch.ip->key_count() - 1) / ch.ip->keys_per_tick());
             a.length = std::max(a.length, last);
         }
     }
+    // The channels of each target, in channel order.
+    std::vector<std::uint32_t> by_target(nc);
+    for (std::uint32_t k = 0; k < nc; ++k) by_target[k] = k;
+    std::stable_sort(by_target.begin(), by_target.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return s->channels[a].target < s->channels[b].target; });
+    std::size_t next = 0;
     for (std::uint32_t t = 0; t < nt; ++t) {
         TargetState& ts = s->targets[t];
         ts.first_color = static_cast<std::uint32_t>(s->colors.size());
         ts.first_trail = static_cast<std::uint32_t>(s->trails.size());
-        for (std::uint32_t k = 0; k < nc; ++k) {
+        for (; next < nc && s->channels[by_target[next]].target == t; ++next) {
+            const std::uint32_t k = by_target[next];
             Channel& ch = s->channels[k];
-            if (ch.target != t) continue;
             if (ch.ip->kind() == fb::InterpolatorKind::Color) {
                 ch.slot = static_cast<std::uint32_t>(s->colors.size());
                 ColorState cs;
@@ -317,34 +364,48 @@ std::optional<Player> Player::create(const Program& program) {
                 s->trails.push_back(tr);
             }
         }
+        ts.first_sub_target = static_cast<std::uint32_t>(s->sub_targets.size());
+        if (const auto* subs = d.targets()->Get(t)->sub_targets()) {
+            for (uoffset_t k = 0; k < subs->size(); ++k) {
+                const fb::SubTarget* st = subs->Get(k);
+                SubTargetState out;
+                out.name = st->name() == nullptr ? "" : st->name()->c_str();
+                out.type = static_cast<std::uint8_t>(st->type());
+                if (st->indices() != nullptr) out.indices = {st->indices()->data(), st->indices()->size()};
+                s->sub_targets.push_back(out);
+            }
+        }
+        ts.sub_target_count = static_cast<std::uint32_t>(s->sub_targets.size()) - ts.first_sub_target;
         ts.color_count = static_cast<std::uint32_t>(s->colors.size()) - ts.first_color;
         ts.trail_count = static_cast<std::uint32_t>(s->trails.size()) - ts.first_trail;
     }
-    // Strings that name a target's segment (SegSwitch visibility).
+    // Strings that name a target's segment (SegSwitch visibility): the first target with that SPATH.
     const std::uint32_t ns = d.strings() == nullptr ? 0 : d.strings()->size();
     s->string_target.assign(ns, none);
+    std::vector<std::pair<std::string_view, std::uint32_t>> paths;
+    for (std::uint32_t t = 0; t < nt; ++t) {
+        const fb::Target* ft = d.targets()->Get(t);
+        if (ft->kind() == fb::TargetKind::Spath && ft->descriptor() != nullptr) paths.emplace_back(ft->descriptor()->string_view(), t);
+    }
+    std::sort(paths.begin(), paths.end());
     for (std::uint32_t str = 0; str < ns; ++str) {
         std::string_view v = program.string(str);
         if (v.starts_with("SPATH:")) v.remove_prefix(6);
-        for (std::uint32_t t = 0; t < nt; ++t) {
-            const fb::Target* ft = d.targets()->Get(t);
-            if (ft->kind() == fb::TargetKind::Spath && ft->descriptor() != nullptr && ft->descriptor()->string_view() == v) {
-                s->string_target[str] = t;
-                break;
-            }
-        }
+        const auto it = std::lower_bound(paths.begin(), paths.end(), std::pair{v, std::uint32_t{0}});
+        if (it != paths.end() && it->first == v) s->string_target[str] = it->second;
     }
     std::uint32_t actions = 0;
     for (std::uint32_t i = 0; i < program.sensor_count(); ++i) {
         const auto* acts = d.sensors()->Get(i)->actions();
         actions += acts == nullptr ? 0 : acts->size();
     }
-    s->sensors.resize(program.sensor_count());
+    sensors_create(*s);
     s->pending.resize(std::max<std::size_t>(64, std::size_t{actions} * 4));
     s->queue.resize(std::max<std::size_t>(64, std::size_t{actions} * 4));
     s->previous = s->targets;
     s->initial = s->targets;
     s->previous_colors = s->colors;
+    s->previous_trails = s->trails;
     s->previous_out = s->out;
     Player p(std::move(s));
     p.seek(0);
@@ -369,6 +430,7 @@ void Player::seek(double tick) {
     begin(s);
     s.now = 0;
     std::copy(s.initial.begin(), s.initial.end(), s.targets.begin());
+    s.camera = s.initial_camera;
     for (ColorState& c : s.colors) c.set = false, c.rgb = {};
     for (TrailState& t : s.trails) t.first = t.last = 0;
     for (AnimationState& o : s.out) o = AnimationState{};
@@ -441,6 +503,18 @@ Vec3 Player::trail_point(const TrailState& trail, std::uint32_t i) const {
     const fb::Vec3* pv = c.target == none ? nullptr : s_->doc->targets()->Get(c.target)->pivot();
     if (pv == nullptr) return p;
     return {p.x - pv->x(), p.y - pv->y(), p.z - pv->z()};
+}
+std::span<const SubTargetState> Player::sub_targets(const TargetState& t) const {
+    return std::span<const SubTargetState>(s_->sub_targets).subspan(t.first_sub_target, t.sub_target_count);
+}
+const CameraState& Player::camera() const { return s_->camera; }
+void Player::set_camera(const CameraState& camera) {
+    begin(*s_);
+    s_->initial_camera = camera;
+    s_->initial_camera.changed = false;
+    s_->camera = s_->initial_camera;
+    step(*s_, 0);
+    finish(*s_);
 }
 bool Player::sensor_armed(std::uint32_t sensor) const { return sensor < s_->sensors.size() && s_->sensors[sensor].armed; }
 std::span<const HostAction> Player::actions() const { return std::span<const HostAction>(s_->queue).first(s_->queue_count); }

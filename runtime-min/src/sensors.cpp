@@ -43,23 +43,56 @@ bool edge(fb::Event e) {
 const char* text(const flatbuffers::String* s) { return s == nullptr ? "" : s->c_str(); }
 
 bool target_running(const Player::State& s, std::int32_t target) {
-    for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
-        if (s.anims[i].a->target() == target && anim_running(s, i)) return true;
+    for (const std::uint32_t i : s.index.animations.row(static_cast<std::size_t>(target))) {
+        if (anim_running(s, i)) return true;
     }
     return false;
 }
 
+// Rows from (key, sensor) pairs: sorted, duplicates dropped.
+Rows rows(std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs, std::size_t keys) {
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    Rows out;
+    out.first.assign(keys + 1, 0);
+    for (const auto& [k, v] : pairs) ++out.first[k + 1];
+    for (std::size_t k = 0; k < keys; ++k) out.first[k + 1] += out.first[k];
+    out.items.reserve(pairs.size());
+    for (const auto& [k, v] : pairs) out.items.push_back(v);
+    return out;
+}
+
+std::string_view spath(const fb::Target* t) {
+    if (t->kind() != fb::TargetKind::Spath || t->descriptor() == nullptr) return {};
+    return t->descriptor()->string_view();
+}
+
+// A pointer event on a target counts for a condition on that target and on
+// any target whose SPATH is a path prefix of it ("or of any segment below it").
+Rows covering_targets(const fb::Document& d) {
+    const std::uint32_t nt = d.targets() == nullptr ? 0 : d.targets()->size();
+    std::vector<std::pair<std::string_view, std::uint32_t>> paths;
+    for (std::uint32_t t = 0; t < nt; ++t) {
+        if (const std::string_view p = spath(d.targets()->Get(t)); !p.empty()) paths.emplace_back(p, t);
+    }
+    std::sort(paths.begin(), paths.end());
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    for (std::uint32_t h = 0; h < nt; ++h) {
+        pairs.emplace_back(h, h);
+        const std::string_view p = spath(d.targets()->Get(h));
+        for (std::size_t cut = p.find('/'); cut != std::string_view::npos; cut = p.find('/', cut + 1)) {
+            const std::string_view prefix = p.substr(0, cut);
+            auto it = std::lower_bound(paths.begin(), paths.end(), std::pair{prefix, std::uint32_t{0}});
+            for (; it != paths.end() && it->first == prefix; ++it) pairs.emplace_back(h, it->second);
+        }
+    }
+    return rows(std::move(pairs), nt);
+}
+
 // Whether a pointer event on `hit` counts for a condition on `want`.
 bool covers(const Player::State& s, std::int32_t want, std::int32_t hit) {
-    if (want == hit) return true;
-    const fb::Target* w = s.doc->targets()->Get(static_cast<uoffset_t>(want));
-    const fb::Target* h = s.doc->targets()->Get(static_cast<uoffset_t>(hit));
-    if (w->kind() != fb::TargetKind::Spath || h->kind() != fb::TargetKind::Spath || w->descriptor() == nullptr ||
-        h->descriptor() == nullptr) {
-        return false;
-    }
-    const std::string_view a = w->descriptor()->string_view(), b = h->descriptor()->string_view();
-    return b.size() > a.size() && b.starts_with(a) && b[a.size()] == '/';
+    const auto row = s.index.covering.row(static_cast<std::size_t>(hit));
+    return std::binary_search(row.begin(), row.end(), static_cast<std::uint32_t>(want));
 }
 
 bool level(const Player::State& s, const fb::Condition* c) {
@@ -95,6 +128,14 @@ void push_host(Player::State& s, std::uint32_t sensor, const fb::Action* a) {
     if (s.callback != nullptr) s.callback(h, s.user);
 }
 
+void set_arm_wait(Player::State& s, std::uint32_t sensor, double ticks) {
+    SensorState& st = s.sensors[sensor];
+    st.arm_wait = ticks;
+    if (st.waiting) return;
+    st.waiting = true;
+    s.waiting[s.waiting_count++] = sensor;
+}
+
 void execute(Player::State& s, std::uint32_t sensor, const fb::Action* a) {
     const bool anim = a->target_kind() == fb::RefKind::Animation;
     const bool sens = a->target_kind() == fb::RefKind::Sensor;
@@ -107,7 +148,7 @@ void execute(Player::State& s, std::uint32_t sensor, const fb::Action* a) {
                 if (a->value_delay() == 0) {
                     arm_sensor(s, t);
                 } else if (!s.sensors[t].armed) {
-                    s.sensors[t].arm_wait = a->value_delay();
+                    set_arm_wait(s, t, a->value_delay());
                 }
             }
             break;
@@ -135,6 +176,9 @@ void execute(Player::State& s, std::uint32_t sensor, const fb::Action* a) {
     }
 }
 
+// Heap order of pending actions: the earliest due first, equal times in the order they were queued.
+bool later(const Pending& a, const Pending& b) { return a.due > b.due || (a.due == b.due && a.seq > b.seq); }
+
 void fire_sensor(Player::State& s, std::uint32_t i) {
     const fb::Sensor* sn = s.doc->sensors()->Get(i);
     const auto* acts = sn->actions();
@@ -145,7 +189,36 @@ void fire_sensor(Player::State& s, std::uint32_t i) {
             continue;
         }
         s.pending[s.pending_count++] = Pending{s.now + acts->Get(k)->delay(), s.seq++, i, k};
+        std::push_heap(s.pending.begin(), s.pending.begin() + static_cast<std::ptrdiff_t>(s.pending_count), later);
     }
+}
+
+// Whether sensor i fires on an edge event, judged on the state at the event.
+bool fires(const Player::State& s, std::uint32_t i, fb::Event event, fb::RefKind kind, std::int32_t target,
+           const char* value) {
+    const auto* conds = s.doc->sensors()->Get(i)->conditions();
+    if (conds == nullptr || conds->size() == 0) return false;
+    bool matched = false;
+    bool all = true;
+    for (uoffset_t k = 0; k < conds->size(); ++k) {
+        const fb::Condition* c = conds->Get(k);
+        if (!edge(c->event())) {
+            all = all && level(s, c);
+            continue;
+        }
+        bool hit = c->event() == event;
+        if (hit && event == fb::Event::OnSensorAction) {
+            hit = value != nullptr && std::strcmp(text(c->value()), value) == 0;
+        } else if (hit && kind == fb::RefKind::Target) {
+            hit = c->target_kind() == fb::RefKind::Target && covers(s, c->target(), target);
+            if (hit && c->idle_only() && target_running(s, c->target())) hit = false;
+        } else if (hit) {
+            hit = c->target_kind() == kind && c->target() == target;
+        }
+        matched = matched || hit;
+        all = all && hit;
+    }
+    return matched && all;
 }
 
 }  // namespace
@@ -158,63 +231,144 @@ void arm_sensor(Player::State& s, std::uint32_t sensor) {
     fire_event(s, fb::Event::OnSensorActivated, fb::RefKind::Sensor, static_cast<std::int32_t>(sensor), nullptr);
 }
 
+void sensors_create(Player::State& s) {
+    const fb::Document& d = *s.doc;
+    const std::uint32_t ns = d.sensors() == nullptr ? 0 : d.sensors()->size();
+    const std::uint32_t nt = d.targets() == nullptr ? 0 : d.targets()->size();
+    const std::uint32_t na = d.animations() == nullptr ? 0 : d.animations()->size();
+    SensorIndex& x = s.index;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pointer[3], finished, activated;
+    std::size_t conditions = 0;
+    for (std::uint32_t i = 0; i < ns; ++i) {
+        const auto* conds = d.sensors()->Get(i)->conditions();
+        if (conds == nullptr || conds->size() == 0) continue;
+        bool only_levels = true;
+        for (uoffset_t k = 0; k < conds->size(); ++k) {
+            const fb::Condition* c = conds->Get(k);
+            ++conditions;
+            only_levels = only_levels && !edge(c->event());
+            const auto t = static_cast<std::uint32_t>(c->target());
+            switch (c->event()) {
+                case fb::Event::OnLClick:
+                case fb::Event::OnMouseEnter:
+                case fb::Event::OnMouseLeave:
+                    if (c->target_kind() == fb::RefKind::Target) pointer[static_cast<int>(c->event())].emplace_back(t, i);
+                    break;
+                case fb::Event::OnAnimFinished:
+                    if (c->target_kind() == fb::RefKind::Animation) finished.emplace_back(t, i);
+                    break;
+                case fb::Event::OnSensorActivated:
+                    if (c->target_kind() == fb::RefKind::Sensor) activated.emplace_back(t, i);
+                    break;
+                case fb::Event::OnSensorAction: x.action.emplace_back(text(c->value()), i); break;
+                default: break;  // level conditions
+            }
+        }
+        if (only_levels) x.level_only.push_back(i);
+    }
+    for (int e = 0; e < 3; ++e) x.pointer[e] = rows(std::move(pointer[e]), nt);
+    x.finished = rows(std::move(finished), na);
+    x.activated = rows(std::move(activated), ns);
+    std::sort(x.action.begin(), x.action.end());
+    x.action.erase(std::unique(x.action.begin(), x.action.end()), x.action.end());
+    x.covering = covering_targets(d);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> on_target;
+    for (std::uint32_t i = 0; i < na; ++i) {
+        const std::int32_t t = d.animations()->Get(i)->target();
+        if (t >= 0) on_target.emplace_back(static_cast<std::uint32_t>(t), i);
+    }
+    x.animations = rows(std::move(on_target), nt);
+    // One event gathers each of its candidates once per condition at most.
+    x.scratch.resize(std::max<std::size_t>(conditions, 1));
+    x.due.resize(std::max<std::uint32_t>(ns, 1));
+    s.sensors.resize(ns);
+    s.waiting.resize(std::max<std::uint32_t>(ns, 1));
+}
+
 void sensors_initial(Player::State& s) {
+    s.waiting_count = 0;
     for (std::uint32_t i = 0; i < s.sensors.size(); ++i) {
         const fb::Sensor* sn = s.doc->sensors()->Get(i);
         s.sensors[i] = SensorState{};
-        if (sn->active()) s.sensors[i].arm_wait = static_cast<double>(s.doc->delay()) + sn->delay();
+        if (sn->active()) set_arm_wait(s, i, static_cast<double>(s.doc->delay()) + sn->delay());
     }
-    for (std::uint32_t i = 0; i < s.sensors.size(); ++i) {
-        if (s.sensors[i].arm_wait == 0) arm_sensor(s, i);
-    }
+    advance_sensor_waits(s, 0);
 }
 
 double next_sensor_time(const Player::State& s) {
     double next = std::numeric_limits<double>::infinity();
-    for (const SensorState& st : s.sensors) {
-        if (st.arm_wait >= 0) next = std::min(next, st.arm_wait);
+    for (std::size_t j = 0; j < s.waiting_count; ++j) {
+        const double w = s.sensors[s.waiting[j]].arm_wait;
+        if (w >= 0) next = std::min(next, w);
     }
-    for (std::size_t p = 0; p < s.pending_count; ++p) next = std::min(next, std::max(0.0, s.pending[p].due - s.now));
+    if (s.pending_count > 0) next = std::min(next, std::max(0.0, s.pending[0].due - s.now));
     return next;
 }
 
 void advance_sensor_waits(Player::State& s, double h) {
-    for (std::uint32_t i = 0; i < s.sensors.size(); ++i) {
+    // Count down, then arm the sensors whose delay ran out, in sensor order
+    // (arming runs actions, which may start or cancel other waits).
+    std::size_t due = 0;
+    std::size_t kept = 0;
+    for (std::size_t j = 0; j < s.waiting_count; ++j) {
+        const std::uint32_t i = s.waiting[j];
         SensorState& st = s.sensors[i];
-        if (st.arm_wait < 0) continue;
+        if (st.arm_wait < 0) {
+            st.waiting = false;
+            continue;
+        }
         st.arm_wait = std::max(0.0, st.arm_wait - h);
-        if (st.arm_wait == 0) arm_sensor(s, i);
+        if (st.arm_wait == 0) s.index.due[due++] = i;
+        s.waiting[kept++] = i;
+    }
+    s.waiting_count = kept;
+    std::sort(s.index.due.begin(), s.index.due.begin() + static_cast<std::ptrdiff_t>(due));
+    for (std::size_t j = 0; j < due; ++j) {
+        const std::uint32_t i = s.index.due[j];
+        if (s.sensors[i].arm_wait == 0) arm_sensor(s, i);
     }
 }
 
 void fire_event(Player::State& s, fb::Event event, fb::RefKind kind, std::int32_t target, const char* value) {
     if (s.depth >= 16) return;
     ++s.depth;
-    for (std::uint32_t i = 0; i < s.sensors.size(); ++i) {
-        if (!s.sensors[i].armed) continue;
-        const auto* conds = s.doc->sensors()->Get(i)->conditions();
-        if (conds == nullptr || conds->size() == 0) continue;
-        bool matched = false;
-        bool all = true;
-        for (uoffset_t k = 0; k < conds->size(); ++k) {
-            const fb::Condition* c = conds->Get(k);
-            if (!edge(c->event())) {
-                all = all && level(s, c);
-                continue;
-            }
-            bool hit = c->event() == event;
-            if (hit && event == fb::Event::OnSensorAction) {
-                hit = value != nullptr && std::strcmp(text(c->value()), value) == 0;
-            } else if (hit && kind == fb::RefKind::Target) {
-                hit = c->target_kind() == fb::RefKind::Target && covers(s, c->target(), target);
-                if (hit && c->idle_only() && target_running(s, c->target())) hit = false;
-            } else if (hit) {
-                hit = c->target_kind() == kind && c->target() == target;
-            }
-            matched = matched || hit;
-            all = all && hit;
+    // The sensors with a condition on this event (and target); each judged once, in sensor order.
+    std::uint32_t* const c = s.index.scratch.data();
+    std::size_t n = 0;
+    const auto gather = [&](std::span<const std::uint32_t> row) {
+        for (const std::uint32_t i : row) {
+            if (n < s.index.scratch.size()) c[n++] = i;
         }
-        if (matched && all) fire_sensor(s, i);
+    };
+    const auto t = static_cast<std::size_t>(target);
+    switch (event) {
+        case fb::Event::OnLClick:
+        case fb::Event::OnMouseEnter:
+        case fb::Event::OnMouseLeave:
+            if (kind != fb::RefKind::Target) break;
+            for (const std::uint32_t w : s.index.covering.row(t)) gather(s.index.pointer[static_cast<int>(event)].row(w));
+            break;
+        case fb::Event::OnAnimFinished:
+            if (kind == fb::RefKind::Animation) gather(s.index.finished.row(t));
+            break;
+        case fb::Event::OnSensorActivated:
+            if (kind == fb::RefKind::Sensor) gather(s.index.activated.row(t));
+            break;
+        case fb::Event::OnSensorAction: {
+            if (value == nullptr) break;
+            const std::string_view v(value);
+            auto it = std::lower_bound(s.index.action.begin(), s.index.action.end(), std::pair{v, std::uint32_t{0}});
+            for (; it != s.index.action.end() && it->first == v; ++it) {
+                if (n < s.index.scratch.size()) c[n++] = it->second;
+            }
+            break;
+        }
+        default: break;
+    }
+    std::sort(c, c + n);
+    n = static_cast<std::size_t>(std::unique(c, c + n) - c);
+    for (std::size_t j = 0; j < n; ++j) {
+        if (s.sensors[c[j]].armed && fires(s, c[j], event, kind, target, value)) fire_sensor(s, c[j]);
     }
     // Every sensor has judged the state as it was at the event; only now do actions run.
     run_due_actions(s);
@@ -223,38 +377,19 @@ void fire_event(Player::State& s, fb::Event event, fb::RefKind kind, std::int32_
 
 void run_due_actions(Player::State& s) {
     // The earliest due action first; equal times in the order they were queued.
-    for (;;) {
-        std::size_t best = s.pending_count;
-        for (std::size_t p = 0; p < s.pending_count; ++p) {
-            if (s.pending[p].due > s.now) continue;
-            if (best == s.pending_count || s.pending[p].due < s.pending[best].due ||
-                (s.pending[p].due == s.pending[best].due && s.pending[p].seq < s.pending[best].seq)) {
-                best = p;
-            }
-        }
-        if (best == s.pending_count) return;
-        const Pending p = s.pending[best];
-        s.pending[best] = s.pending[--s.pending_count];
+    while (s.pending_count > 0 && s.pending[0].due <= s.now) {
+        std::pop_heap(s.pending.begin(), s.pending.begin() + static_cast<std::ptrdiff_t>(s.pending_count), later);
+        const Pending p = s.pending[--s.pending_count];
         const fb::Action* a = s.doc->sensors()->Get(p.sensor)->actions()->Get(p.action);
         execute(s, p.sensor, a);
     }
 }
 
 void check_level_sensors(Player::State& s) {
-    for (std::uint32_t i = 0; i < s.sensors.size(); ++i) {
+    for (const std::uint32_t i : s.index.level_only) {
         const auto* conds = s.doc->sensors()->Get(i)->conditions();
-        if (conds == nullptr || conds->size() == 0) continue;
-        bool only_levels = true;
         bool all = s.sensors[i].armed;
-        for (uoffset_t k = 0; k < conds->size(); ++k) {
-            const fb::Condition* c = conds->Get(k);
-            if (edge(c->event())) {
-                only_levels = false;
-                break;
-            }
-            all = all && level(s, c);
-        }
-        if (!only_levels) continue;
+        for (uoffset_t k = 0; k < conds->size() && all; ++k) all = level(s, conds->Get(k));
         if (all && !s.sensors[i].level_prev) fire_sensor(s, i);
         s.sensors[i].level_prev = all;
     }

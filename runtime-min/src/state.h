@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <span>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "hsfanim/fb/hsfanim_generated.h"
@@ -22,6 +24,7 @@ struct Channel {
     std::uint32_t target = none;
     std::uint32_t slot = none;  // ColorState or TrailState index
     std::uint32_t hint = 0;     // the timeline interval of the last evaluation
+    fb::CameraRole camera = fb::CameraRole::None;  // the target's camera role (None for CAMERA too)
     bool captured = false;      // key 0 '*': `start` holds the state at the first evaluation
     float start[4] = {};
 };
@@ -29,7 +32,9 @@ struct Channel {
 struct Anim {
     const fb::Animation* a = nullptr;
     std::span<const std::uint32_t> ticks;
-    double length = 0;  // the tick of its last key (the loop period)
+    const fb::Modifier* tl_mods = nullptr;  // the timeline's entry modifiers in place, or null
+    const fb::Tcb* tl_tcb = nullptr;        // the timeline's entry TCB parameters in place, or null
+    double length = 0;  // the tick of its last key (a cycle runs from ticks[0] to it)
     std::uint32_t first_channel = 0, channel_count = 0;
     bool scheduled = false;
     double wait = 0;   // ticks before its clock runs
@@ -40,8 +45,34 @@ struct Anim {
 
 struct SensorState {
     bool armed = false;
+    bool waiting = false;  // listed in Player::State::waiting
     double arm_wait = -1;  // >= 0: arms after that many ticks
     bool level_prev = false;
+};
+
+/// Lists of sensor indices keyed by a small integer (compressed rows):
+/// row k is items[first[k] .. first[k + 1]).
+struct Rows {
+    std::vector<std::uint32_t> first{0};
+    std::vector<std::uint32_t> items;
+    [[nodiscard]] std::span<const std::uint32_t> row(std::size_t k) const {
+        if (k + 1 >= first.size()) return {};
+        return std::span<const std::uint32_t>(items).subspan(first[k], first[k + 1] - first[k]);
+    }
+};
+
+/// Which sensors an event can fire (built once, in Player::create): a frame
+/// touches only those, never every sensor.
+struct SensorIndex {
+    Rows pointer[3];       // OnLClick, OnMouseEnter, OnMouseLeave: by condition target
+    Rows finished;         // OnAnimFinished: by animation
+    Rows activated;        // OnSensorActivated: by sensor
+    Rows covering;         // by target: itself and the targets whose SPATH is a path prefix of it
+    Rows animations;       // by target: the animations on it (IdleOnly)
+    std::vector<std::pair<std::string_view, std::uint32_t>> action;  // OnSensorAction: (Value, sensor), sorted
+    std::vector<std::uint32_t> level_only;  // sensors whose conditions are all level conditions
+    std::vector<std::uint32_t> scratch;     // candidates of one event (capacity: every condition)
+    std::vector<std::uint32_t> due;         // sensors whose arming delay ran out in one sub-step
 };
 
 struct Pending {
@@ -57,12 +88,17 @@ struct Player::State {
     double now = 0;
     std::vector<TargetState> targets, previous, initial;
     std::vector<ColorState> colors, previous_colors;
-    std::vector<TrailState> trails;
+    std::vector<TrailState> trails, previous_trails;
+    std::vector<SubTargetState> sub_targets;
+    CameraState camera, initial_camera, previous_camera;
     std::vector<Anim> anims;
     std::vector<AnimationState> out, previous_out;
     std::vector<Channel> channels;
     std::vector<SensorState> sensors;
-    std::vector<Pending> pending;
+    SensorIndex index;
+    std::vector<std::uint32_t> waiting;  // sensors with arm_wait >= 0 (and stale ones, dropped lazily)
+    std::size_t waiting_count = 0;
+    std::vector<Pending> pending;  // a min-heap on (due, seq) of pending_count entries
     std::size_t pending_count = 0;
     std::uint64_t seq = 0;
     std::vector<HostAction> queue;
@@ -87,7 +123,13 @@ bool anim_running(const Player::State& s, std::uint32_t anim);
 void evaluate_channel(Player::State& s, Channel& c, double position, bool end);
 Vec3 sample_position(const Player::State& s, const Channel& c, double tick);
 
+// camera.cpp
+/// Applies what channel `c` just set on its target (a camera target) to s.camera.
+void camera_apply(Player::State& s, const Channel& c, const TargetState& t);
+
 // sensors.cpp
+/// Builds s.index and sizes the sensor lists (Player::create only).
+void sensors_create(Player::State& s);
 void sensors_initial(Player::State& s);
 void fire_event(Player::State& s, fb::Event event, fb::RefKind kind, std::int32_t target, const char* value);
 void run_due_actions(Player::State& s);

@@ -510,7 +510,8 @@ TEST_CASE("hoops P8 dead time") {
     CHECK(hoops(xml, "HOOPS_PLAYS_DIFFERENTLY") ==
           "t.xml:3:15: warning: HOOPS plays this differently: a looping Timeline that starts at "
           "tick 10: HOOPS repeats the span from tick 0 to 30, so each cycle begins with 10 "
-          "ticks in which nothing moves [HOOPS_PLAYS_DIFFERENTLY]\n");
+          "ticks in which nothing moves; here every cycle after the first starts at tick 10 "
+          "[HOOPS_PLAYS_DIFFERENTLY]\n");
 }
 
 TEST_CASE("hoops P9 hold") {

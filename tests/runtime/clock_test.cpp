@@ -57,29 +57,76 @@ TEST_CASE("rt: keys per tick (DECISIONS 4)") {
 }
 
 TEST_CASE("rt: loop, ping-pong and finishing") {
+    const std::array<std::uint32_t, 2> t{0, 10};
     // Once: finished at the end, resting there.
-    rt::Phase p = rt::phase(5, 10, 0, false, 0, 0);
+    rt::Phase p = rt::phase(5, t, 10, 0, false, 0, 0);
     CHECK(p.position == Approx(5));
     CHECK(!p.finished);
-    p = rt::phase(10, 10, 0, false, 0, 0);
+    p = rt::phase(10, t, 10, 0, false, 0, 0);
     CHECK(p.finished);
     CHECK(p.position == Approx(10));
     // Forever: 25 -> 5.
-    p = rt::phase(25, 10, 1, false, 0, 0);
+    p = rt::phase(25, t, 10, 1, false, 0, 0);
     CHECK(!p.finished);
     CHECK(p.position == Approx(5));
     // Twice: 15 -> 5, 20 finished.
-    CHECK(rt::phase(15, 10, 2, false, 0, 0).position == Approx(5));
-    CHECK(rt::phase(20, 10, 2, false, 0, 0).finished);
+    CHECK(rt::phase(15, t, 10, 2, false, 0, 0).position == Approx(5));
+    CHECK(rt::phase(20, t, 10, 2, false, 0, 0).finished);
     // Ping-pong once: forward 0..10, backward 10..20; 15 -> 5, 20 finished at 0.
-    CHECK(rt::phase(15, 10, 0, true, 0, 0).position == Approx(5));
-    p = rt::phase(20, 10, 0, true, 0, 0);
+    CHECK(rt::phase(15, t, 10, 0, true, 0, 0).position == Approx(5));
+    p = rt::phase(20, t, 10, 0, true, 0, 0);
     CHECK(p.finished);
     CHECK(p.position == Approx(0));
     // Ping-pong forever: 32 -> 12 in the cycle -> 8 on the way back.
-    CHECK(rt::phase(32, 10, 1, true, 0, 0).position == Approx(8));
+    CHECK(rt::phase(32, t, 10, 1, true, 0, 0).position == Approx(8));
     // Not started before its start.
-    CHECK(!rt::phase(-1, 10, 0, false, 0, 0).started);
+    CHECK(!rt::phase(-1, t, 10, 0, false, 0, 0).started);
     // AccelTime 2, DecelTime 2 on 10 ticks: 1 -> 0.3125 (see the trapezoid test).
-    CHECK(rt::phase(1, 10, 0, false, 2, 2).position == Approx(0.3125));
+    CHECK(rt::phase(1, t, 10, 0, false, 2, 2).position == Approx(0.3125));
+}
+
+TEST_CASE("rt: a cycle runs from the first tick, not from tick 0 (reference 6.3 [Q] not copied)") {
+    // Timeline 5 15: a cycle is 10 ticks, 5..15; before 5 on the way in nothing applies.
+    const std::array<std::uint32_t, 2> t{5, 15};
+    rt::Phase p = rt::phase(3, t, 15, 1, false, 0, 0);
+    CHECK(!p.finished);
+    CHECK(p.position == Approx(3));  // below t_0: locate says `before`
+    CHECK(rt::phase(12, t, 15, 1, false, 0, 0).position == Approx(12));
+    // 17 = 5 + 10 + 2: the second cycle, 2 ticks in: 7 (HOOPS: 17 mod 15 = 2, dead).
+    CHECK(rt::phase(17, t, 15, 1, false, 0, 0).position == Approx(7));
+    // Twice: finished at 5 + 2 * 10 = 25, resting at 15.
+    CHECK(!rt::phase(24.5, t, 15, 2, false, 0, 0).finished);
+    p = rt::phase(25, t, 15, 2, false, 0, 0);
+    CHECK(p.finished);
+    CHECK(p.position == Approx(15));
+    // Ping-pong once: 5..15 forward, 15..5 back; 22 = 5 + 17 -> 17 into a 20-tick cycle -> 15 - 7 = 8.
+    CHECK(rt::phase(22, t, 15, 0, true, 0, 0).position == Approx(8));
+    p = rt::phase(25, t, 15, 0, true, 0, 0);
+    CHECK(p.finished);
+    CHECK(p.position == Approx(5));  // back at its start
+    // One tick only: finished at it.
+    const std::array<std::uint32_t, 1> one{4};
+    CHECK(!rt::phase(3, one, 4, 0, false, 0, 0).finished);
+    CHECK(rt::phase(4, one, 4, 0, false, 0, 0).finished);
+}
+
+TEST_CASE("rt: AccelTime and DecelTime shape the first and the last interval only (DECISIONS 5.3)") {
+    // Ticks 0 10 20 30, AccelTime 4, DecelTime 10.
+    const std::array<std::uint32_t, 4> t{0, 10, 20, 30};
+    // First interval, 10 ticks, accelerating for 4: peak speed v = 10 / (10 - 2) = 1.25;
+    // at u = 2 (accelerating): v u^2 / (2 * 4) = 1.25 * 4 / 8 = 0.625;
+    // at u = 6 (cruising): v (u - 2) = 1.25 * 4 = 5.
+    CHECK(rt::ease_ends(2, t, 30, 4, 10) == Approx(0.625));
+    CHECK(rt::ease_ends(6, t, 30, 4, 10) == Approx(5));
+    CHECK(rt::ease_ends(10, t, 30, 4, 10) == Approx(10));
+    // The middle interval is untouched.
+    CHECK(rt::ease_ends(15, t, 30, 4, 10) == Approx(15));
+    // Last interval 20..30, decelerating over all of it: v = 10 / (10 - 5) = 2;
+    // at u = 5 (w = 5 left): 10 - 2 * 25 / 20 = 7.5, so tick 27.5.
+    CHECK(rt::ease_ends(25, t, 30, 4, 10) == Approx(27.5));
+    // Longer than its interval: clamped to it (DecelTime 40 acts as 10).
+    CHECK(rt::ease_ends(25, t, 30, 0, 40) == Approx(27.5));
+    // phase applies it within the cycle (the old whole-cycle profile gave 30 / 23 * 13 = 16.96 at 15).
+    CHECK(rt::phase(15, t, 30, 0, false, 4, 10).position == Approx(15));
+    CHECK(rt::phase(2, t, 30, 0, false, 4, 10).position == Approx(0.625));
 }

@@ -27,6 +27,12 @@ std::string pos_anim(const std::string& attrs, const std::string& timeline, cons
            "</Timeline><PosInterpolator Name=\"p\">" + keys + "</PosInterpolator></Animation>\n";
 }
 
+// pos_anim with the Timeline's Modifiers.
+std::string timed_anim(const std::string& modifiers, const std::string& timeline, const std::string& keys) {
+    return "<Animation Name=\"a\" Target=\"SPATH:MODEL/box\"><Timeline Modifiers=\"" + modifiers + "\">" + timeline +
+           "</Timeline><PosInterpolator Name=\"p\">" + keys + "</PosInterpolator></Animation>\n";
+}
+
 double x_at(Played& p, double tick) {
     p->seek(tick);
     return p->target(0).translation.x;
@@ -264,4 +270,129 @@ TEST_CASE("rt: axis rotation about the pivot, composed matrix") {
     const rt::Vec3 v = rt::transform(p->target(0).matrix, {2, 0, 0});
     CHECK(v.x == Approx(1));
     CHECK(v.y == Approx(1));
+}
+
+TEST_CASE("rt: a nested Delay counts from the parent's start, the same at start and on RESTART") {
+    // Parent Delay 10; child a Delay 3 (below its parent's: starts with it), child b Delay 14 (4 after it).
+    Played p(doc("<Animation Name=\"g\" Delay=\"10\">"
+                 "<Animation Name=\"a\" Target=\"SPATH:MODEL/a\" Delay=\"3\"><Timeline>0 10</Timeline>"
+                 "<PosInterpolator Name=\"p\">[0 0 0] [10 0 0]</PosInterpolator></Animation>"
+                 "<Animation Name=\"b\" Target=\"SPATH:MODEL/b\" Delay=\"14\"><Timeline>0 10</Timeline>"
+                 "<PosInterpolator Name=\"p\">[0 0 0] [10 0 0]</PosInterpolator></Animation>"
+                 "</Animation>\n"));
+    p->seek(8);  // the parent waits until 10: nothing runs (the old clock started a at 3)
+    CHECK(p->target(0).translation.x == Approx(0));
+    CHECK(!p->animation(1).running);
+    p->seek(15);
+    CHECK(p->target(0).translation.x == Approx(5));  // a from 10
+    CHECK(p->target(1).translation.x == Approx(1));  // b from 14
+    p->restart(0);  // at 15: the same offsets, from now (RESTART does not repeat the parent's own Delay)
+    p->advance_ticks(6);
+    CHECK(p->target(0).translation.x == Approx(6));
+    CHECK(p->target(1).translation.x == Approx(2));
+}
+
+TEST_CASE("rt: running from the first tick, not before (reference 6.1)") {
+    Played p(doc(pos_anim("", "5 15", "[0 0 0] [10 0 0]") +
+                 "<Sensor Name=\"s\"><Condition Target=\"ANIM:a\" Event=\"ONANIMRUNNING\"/>"
+                 "<Action Type=\"INFOTEXT\" Value=\"on\"/></Sensor>\n"));
+    p->seek(4);
+    CHECK(!p->animation(0).running);
+    CHECK(p->actions().empty());
+    p->seek(6);
+    CHECK(p->animation(0).running);
+    REQUIRE(p->actions().size() == 1);
+    CHECK(p->actions()[0].tick == Approx(5));  // the level sensor fires exactly at t_0
+    CHECK(p->target(0).translation.x == Approx(1));
+}
+
+TEST_CASE("rt: a looping timeline that starts late has no dead stretch") {
+    Played p(doc(pos_anim("Loop=\"1\"", "5 15", "[0 0 0] [10 0 0]")));
+    CHECK(x_at(p, 12) == Approx(7));
+    CHECK(x_at(p, 17) == Approx(2));  // second cycle 2 ticks in (HOOPS: tick 2 of 0..15, nothing applied)
+    CHECK(x_at(p, 25) == Approx(0));  // a new cycle starts at its first tick
+}
+
+TEST_CASE("rt: AccelTime eases the first interval only") {
+    // Ticks 0 10 20, AccelTime 4: first interval v = 10 / 8 = 1.25, tick 2 -> 0.625; the second is linear.
+    Played p(doc(pos_anim("AccelTime=\"4\"", "0 10 20", "[0 0 0] [10 0 0] [20 0 0]")));
+    CHECK(x_at(p, 2) == Approx(0.625));
+    CHECK(x_at(p, 6) == Approx(5));
+    CHECK(x_at(p, 15) == Approx(15));
+}
+
+TEST_CASE("rt: timeline b and t are velocity curves; the Timeline's curve is the keys' fallback") {
+    // Keys with their own l: the timeline's b maps time to position by the 6.6 spline through
+    // p_j = j at ticks 0 10 30: on 0..10 tangents 1 and 2/3 (0.5 and 1 times the timing
+    // corrections 2 and 2/3), so at f = 0.5: 0.5 + 0.125 - 0.125 * 2/3 = 0.541667.
+    Played v(doc(timed_anim("b", "0 10 30", "[l 0 0 0] [l 1 0 0] [l 2 0 0]")));
+    CHECK(x_at(v, 5) == Approx(0.541667).epsilon(1e-5));
+    CHECK(x_at(v, 10) == Approx(1));
+    // On 10..30 (f = 0.5 at 20): tangents 4/3 and 1: 1 + 0.5 + (4/3) * 0.125 - 0.125 = 1.541667.
+    CHECK(x_at(v, 20) == Approx(1.541667).epsilon(1e-5));
+    // t with 0 0 0 is the same curve.
+    Played t(doc(timed_anim("t", "0 10 30", "[l 0 0 0] [l 1 0 0] [l 2 0 0]")));
+    CHECK(x_at(t, 5) == Approx(0.541667).epsilon(1e-5));
+    // Keys without a curve take the timeline's as their space curve (and time stays linear):
+    // keys 0 10 30 at ticks 0 10 20 with b: 4.375 at tick 5, as "[b ...]" keys give.
+    Played f(doc(timed_anim("b", "0 10 20", "[0 0 0] [10 0 0] [30 0 0]")));
+    CHECK(x_at(f, 5) == Approx(4.375));
+}
+
+TEST_CASE("rt: camera roles drive the scene camera (reference 6.11)") {
+    // POSITION: the position moves to the key, the target by the same amount.
+    Played p(doc("<Animation Name=\"a\" Target=\"SPATH:SCENE/POSITION\"><Timeline>0 10</Timeline>"
+                 "<PosInterpolator Name=\"p\">[0 0 -5] [2 0 -5]</PosInterpolator></Animation>\n"
+                 "<Animation Name=\"r\" Target=\"SPATH:SCENE/TARGET\" Active=\"0\"><Timeline>0 10</Timeline>"
+                 "<QuatRotInterpolator Name=\"q\">[0 0.7071068 0 0.7071068] [0 0.7071068 0 0.7071068]</QuatRotInterpolator>"
+                 "</Animation>\n"
+                 "<Animation Name=\"s\" Target=\"SPATH:SCENE/POSITION\" Active=\"0\"><Timeline>0 10</Timeline>"
+                 "<ScaleInterpolator Name=\"s\">[8 3 0] [8 3 0]</ScaleInterpolator></Animation>\n"));
+    p->seek(5);
+    const rt::CameraState& c = p->camera();
+    CHECK(c.position.x == Approx(1));
+    CHECK(c.target.x == Approx(1));  // default target (0 0 0) moved by +1 in x
+    CHECK(c.target.z == Approx(0));
+    CHECK(c.changed);
+    // TARGET with a quarter turn about y: local z (0 0 1) -> (1 0 0); distance 5 kept:
+    // position := target - 5 * (1 0 0).
+    p->seek(10);  // position (2 0 -5), target (2 0 0)
+    p->activate(1);
+    CHECK(c.position.x == Approx(-3));
+    CHECK(c.position.z == Approx(0).epsilon(1e-5));
+    CHECK(c.up.y == Approx(1));
+    // POSITION scale: distance 8 along the view direction (1 0 0), field 8 x 3.
+    p->activate(2);
+    CHECK(c.target.x == Approx(5));
+    CHECK(c.field[0] == Approx(8));
+    CHECK(c.field[1] == Approx(3));
+}
+
+TEST_CASE("rt: sub-targets, attribute and segment switches, trail changes are read back") {
+    Played p(doc("<TargetObject Name=\"b\" Path=\"SPATH:MODEL/box\">"
+                 "<SubTarget Name=\"top\" Type=\"FACES\" Indices=\"2 5\"/></TargetObject>\n"
+                 "<Animation Name=\"a\" Target=\"TOB:b\"><Timeline>0 10</Timeline>"
+                 "<AttSwitchInterpolator Name=\"s\">\"SPATH:MODEL/styles/red\" \"SPATH:MODEL/styles/blue\"</AttSwitchInterpolator>"
+                 "<SegMoveInterpolator Name=\"m\">\"SPATH:MODEL/left/box\" \"SPATH:MODEL/right/box\"</SegMoveInterpolator>"
+                 "<TrailInterpolator Name=\"t\">[0 0 0] [10 0 0]</TrailInterpolator></Animation>\n"));
+    const rt::TargetState& t = p->target(0);
+    REQUIRE(p->sub_targets(t).size() == 1);
+    const rt::SubTargetState& st = p->sub_targets(t)[0];
+    CHECK(std::string(st.name) == "top");
+    CHECK(st.type == 1);  // FACES
+    REQUIRE(st.indices.size() == 2);
+    CHECK(st.indices[1] == 5);
+    p->seek(5);
+    CHECK(std::string(p.program->string(t.attribute)) == "SPATH:MODEL/styles/red");
+    CHECK(std::string(p.program->string(t.segment)) == "SPATH:MODEL/left/box");
+    p->advance_ticks(5.5);  // past the end: the last keys
+    CHECK(std::string(p.program->string(t.attribute)) == "SPATH:MODEL/styles/blue");
+    CHECK(std::string(p.program->string(t.segment)) == "SPATH:MODEL/right/box");
+    CHECK((t.changed & rt::changed_attribute) != 0);
+    CHECK((t.changed & rt::changed_segment) != 0);
+    // A forward trail shows [current tick, end]: it shrank from [5, 11) to [10, 11).
+    CHECK((t.changed & rt::changed_trail) != 0);
+    CHECK(p->trails(t)[0].first == 10);
+    p->advance_ticks(1);
+    CHECK((t.changed & (rt::changed_attribute | rt::changed_segment | rt::changed_trail)) == 0);
 }

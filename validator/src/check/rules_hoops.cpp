@@ -56,8 +56,11 @@
 //       preparation the reference names, and without a flip it changes nothing.
 //   P7  nested animations that end after their top-level animation, which
 //       stops updating them when it finishes (§6.2, §6.4).
-//   P8  looping animations whose first tick is above 0: HOOPS's period runs
-//       from tick 0, so each cycle starts with dead time (§6.3).
+//   P8  looping animations (their own Loop: HOOPS inherits none, P4) whose
+//       first tick is above 0: HOOPS's period runs from tick 0, so each cycle
+//       starts with dead time (§6.3 [Q]); runtime-min starts every cycle at
+//       the first tick (DECISIONS §6). The first pass waits until the first
+//       tick in both.
 //   P9  '*' on a key other than the first: HOOPS reads a zero value (§6.7).
 //   P10 animations inside a TargetObject without a Target of their own: HOOPS
 //       does not apply the enclosing alias (§2, §3.4, §13.7).
@@ -809,7 +812,8 @@ void loop_dead_time(const Context& ctx, const ResolvedAnimation& a) {
                {"a looping Timeline that starts at tick " + std::to_string(first) +
                 ": HOOPS repeats the span from tick 0 to " + std::to_string(last) +
                 ", so each cycle begins with " + std::to_string(first) +
-                " ticks in which nothing moves"},
+                " ticks in which nothing moves; here every cycle after the first starts at tick " +
+                std::to_string(first)},
                t->path);
 }
 

@@ -47,19 +47,32 @@ struct KeySegment {
 struct Phase {
     bool started = false;   // r >= 0
     bool finished = false;  // every cycle has been played (never with Loop 1)
-    double position = 0;    // the tick within the timeline, 0 .. length
+    double position = 0;    // the tick within the timeline (below t_0 only on the way in)
 };
 
+/// AccelTime and DecelTime (DECISIONS §5.3): tick x of a timeline `ticks`
+/// that ends at `end` (>= its last tick) remapped within the first interval
+/// [t_0, t_1] by the trapezoidal profile (maths.h trapezoid) accelerating
+/// for min(accel, t_1 - t_0) ticks, and within the last interval
+/// [t_n-2, end] decelerating for min(decel, end - t_n-2) ticks; each interval
+/// keeps its duration, the others are untouched. With two ticks (or one)
+/// the one interval [t_0, end] takes both.
+[[nodiscard]] double ease_ends(double x, std::span<const std::uint32_t> ticks, double end, double accel, double decel);
+
 /// The phase of relative tick r (ticks since the animation's start, its
-/// Delay excluded) of an animation whose timeline lasts `length` ticks:
-///   - a cycle is `length` ticks, or 2 * length with `rloop` (forward, then
-///     backward: ping-pong, DECISIONS §5.2);
+/// Delay excluded) of an animation on timeline `ticks` whose last key is at
+/// tick `end` (>= the last tick):
+///   - before t_0 (on the way in) nothing applies: position r;
+///   - a cycle is the timeline from t_0 to `end`, L = end - t_0 ticks, or 2L
+///     with `rloop` (forward, then backward: ping-pong, DECISIONS §5.2); the
+///     next cycle starts at t_0 again (no dead stretch: HOOPS's period from
+///     tick 0 is a quirk, reference §6.3, DECISIONS §6);
 ///   - loop 0 plays one cycle, 1 repeats forever, N >= 2 plays N cycles; at
-///     r >= the total the animation is finished, resting at its end
-///     (position `length`, or 0 after a ping-pong);
-///   - within each forward or backward pass, AccelTime/DecelTime remap time
-///     by the trapezoidal velocity profile (maths.h trapezoid).
-/// A zero length never loops: it is finished at r >= 0.
-[[nodiscard]] Phase phase(double r, double length, std::uint32_t loop, bool rloop, double accel, double decel);
+///     r >= t_0 + N cycles the animation is finished, resting at `end` (t_0
+///     after a ping-pong);
+///   - within a cycle, AccelTime/DecelTime remap the tick by ease_ends.
+/// L = 0 never loops: it is finished at r >= t_0.
+[[nodiscard]] Phase phase(double r, std::span<const std::uint32_t> ticks, double end, std::uint32_t loop, bool rloop,
+                          double accel, double decel);
 
 }  // namespace hsfanim::rt

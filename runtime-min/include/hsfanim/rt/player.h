@@ -46,8 +46,7 @@ enum Changed : std::uint32_t {
     changed_segment = 1U << 7,
     changed_vertex_morph = 1U << 8,
     changed_color_morph = 1U << 9,
-    changed_trail = 1U << 10,
-    changed_instance = 1U << 11,
+    changed_trail = 1U << 10,  // a trail's shown ticks (TrailState first, last)
 };
 
 /// A morph between two morph data ids (strings of the Program), weight 0
@@ -68,12 +67,46 @@ struct ColorState {
 };
 
 /// One TrailInterpolator's trail (§6.14): the points of ticks [first, last)
-/// are shown; trail_point gives each one.
+/// are shown; trail_point gives each one. `changed`: first or last changed.
 struct TrailState {
     std::uint32_t channel = 0;
     std::uint32_t first = 0;
     std::uint32_t last = 0;
     bool changed = false;
+};
+
+/// The camera of the scene (reference §6.11), which the interpolators of
+/// camera targets (SPATH:.../POSITION, /TARGET, /POSITIONFREE, /TARGETFREE,
+/// /POSITIONTARGET; Target.camera) drive. All roles drive this one camera.
+///   - Pos: POSITION, POSITIONTARGET set the position and move the target by
+///     the same amount (the view direction is kept), POSITIONFREE moves the
+///     position alone; TARGET likewise with the roles exchanged, TARGETFREE
+///     moves the target alone.
+///   - Rotation (QuatRot, AxisRot, follow path) q: the image of local z under
+///     q is the viewing direction, of local y the up vector; the position-
+///     driven roles place the target at the current distance along it, the
+///     target-driven ones the position.
+///   - Scale s: POSITION and TARGET set the distance to s.x (moving the target,
+///     resp. the position) and, when s.y > 0.001, the field to (s.x, s.y); the
+///     free roles set a square field of s.x times the distance.
+/// Applied in the order the channels apply (DECISIONS: animation order, then
+/// document order). Starts as Player::set_camera left it (default: HOOPS's
+/// default camera).
+struct CameraState {
+    Vec3 position{0, 0, -5};
+    Vec3 target{0, 0, 0};
+    Vec3 up{0, 1, 0};
+    float field[2] = {2, 2};  // width, height
+    bool changed = false;     // the last call changed it
+};
+
+/// A SubTarget of a target's TargetObject (schema SubTarget): the part of the
+/// target that its values apply to, for the host; the runtime plays the
+/// target as a whole. Static: it never changes.
+struct SubTargetState {
+    const char* name = "";                // "" when unnamed
+    std::uint8_t type = 0;                // fb::SubTargetType: Geometry, Faces, Vertices, Edges
+    std::span<const std::uint32_t> indices;  // the selected items, in the Program's buffer
 };
 
 struct TargetState {
@@ -90,6 +123,7 @@ struct TargetState {
     std::uint32_t changed = 0;  // Changed bits of the last call
     std::uint32_t first_color = 0, color_count = 0;  // into Player::colors()
     std::uint32_t first_trail = 0, trail_count = 0;  // into Player::trails()
+    std::uint32_t first_sub_target = 0, sub_target_count = 0;  // into Player::sub_targets()
 };
 
 /// What the last call did to an animation, and step outputs that have no target.
@@ -159,6 +193,12 @@ public:
     [[nodiscard]] const AnimationState& animation(std::uint32_t animation) const;
     [[nodiscard]] std::span<const ColorState> colors(const TargetState& target) const;
     [[nodiscard]] std::span<const TrailState> trails(const TargetState& target) const;
+    [[nodiscard]] std::span<const SubTargetState> sub_targets(const TargetState& target) const;
+    /// The scene's camera as the camera targets left it (CameraState).
+    [[nodiscard]] const CameraState& camera() const;
+    /// The camera before any camera target acts (the host's current camera);
+    /// takes effect at once and from every later seek.
+    void set_camera(const CameraState& camera);
     /// Point `i` of a trail: the position curve at tick first + i, minus the
     /// target's pivot (the path of the rotation centre, §6.14).
     [[nodiscard]] Vec3 trail_point(const TrailState& trail, std::uint32_t i) const;
