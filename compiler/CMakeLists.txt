@@ -34,6 +34,20 @@ target_include_directories(hsfanim_raise PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 target_link_libraries(hsfanim_raise PUBLIC hsfanim::rt PRIVATE hsfanim::schema_fbs hsfanim::check)
 hsfanim_warnings(hsfanim_raise)
 
+# The pieces of `hsfanim plot` (tool/plot/), a library so that the unit tests
+# reach them: recording playback, the chart model, layout and SVG writing.
+add_library(hsfanim_plot STATIC
+  tool/input_events.cpp
+  tool/plot/svg_writer.cpp
+  tool/plot/chart_layout.cpp
+  tool/plot/playback_trace.cpp
+  tool/plot/channels.cpp
+  tool/plot/render_svg.cpp)
+add_library(hsfanim::plot ALIAS hsfanim_plot)
+target_include_directories(hsfanim_plot PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/tool>)
+target_link_libraries(hsfanim_plot PUBLIC hsfanim::rt PRIVATE hsfanim::schema_fbs nlohmann_json::nlohmann_json)
+hsfanim_warnings(hsfanim_plot)
+
 # The one program. Each subcommand is a thin file of its own in tool/.
 add_executable(hsfanim
   tool/main.cpp
@@ -49,9 +63,11 @@ add_executable(hsfanim
   tool/dump.cpp
   tool/decompile.cpp
   tool/play.cpp
-  tool/migrate.cpp)
-target_include_directories(hsfanim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(hsfanim PRIVATE hsfanim::check hsfanim::lower hsfanim::raise hsfanim::hoops hsfanim::rt hsfanim::schema_fbs
+  tool/migrate.cpp
+  tool/plot.cpp)
+target_include_directories(hsfanim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include
+                                           ${PROJECT_SOURCE_DIR}/validator/src)  # check/suggest.h: "did you mean"
+target_link_libraries(hsfanim PRIVATE hsfanim::plot hsfanim::check hsfanim::lower hsfanim::raise hsfanim::hoops hsfanim::rt hsfanim::schema_fbs
                                       nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 hsfanim_warnings(hsfanim)
 

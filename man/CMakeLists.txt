@@ -3,7 +3,7 @@
 set(HSFANIM_MAN_PAGES ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim.1 ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim-explain.1
     ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim-compile.1 ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim-dump.1
     ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim-play.1 ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim-decompile.1
-    ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim-migrate.1
+    ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim-migrate.1 ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim-plot.1
     ${CMAKE_CURRENT_BINARY_DIR}/hsfanim-lint.1 CACHE INTERNAL "")
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hsfanim-lint.1

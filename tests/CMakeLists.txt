@@ -6,7 +6,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/hsfanim_add_test.cmake)
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
 hsfanim_add_test(hsfanim_unit_tests ${unit_sources})
 target_link_libraries(hsfanim_unit_tests PRIVATE hsfanim::check hsfanim::lower hsfanim::raise hsfanim::hoops hsfanim::rt
-                                                 hsfanim::schema_fbs)
+                                                 hsfanim::schema_fbs hsfanim::plot)
 target_include_directories(hsfanim_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/validator/src)
 
 # The golden corpus: every case under corpus/valid and corpus/invalid.

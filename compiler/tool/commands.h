@@ -20,5 +20,6 @@ int run_dump(int argc, char** argv);
 int run_decompile(int argc, char** argv);
 int run_play(int argc, char** argv);
 int run_migrate(int argc, char** argv);
+int run_plot(int argc, char** argv);
 
 }  // namespace hsfanim::tool

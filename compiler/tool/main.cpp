@@ -20,6 +20,7 @@ constexpr const char* kHelp =
     "  decompile  write a compiled .hsfa file back as animation XML\n"
     "  play       play an animation and print its state per tick\n"
     "  migrate    rewrite files written by HOOPS as well-formed animation XML\n"
+    "  plot       draw the channels of an animation over time as an SVG picture\n"
     "  explain    tell what a diagnostic code means\n"
     "\n"
     "'hsfanim COMMAND --help' describes a command; 'man hsfanim' the whole tool.\n"
@@ -43,6 +44,7 @@ constexpr Command kCommands[] = {
     {"decompile", hsfanim::tool::run_decompile},
     {"play", hsfanim::tool::run_play},
     {"migrate", hsfanim::tool::run_migrate},
+    {"plot", hsfanim::tool::run_plot},
     {"explain", hsfanim::tool::run_explain},
 };
 

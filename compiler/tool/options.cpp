@@ -1,6 +1,7 @@
 #include "options.h"
 
 #include <charconv>
+#include <cmath>
 
 namespace hsfanim::tool {
 
@@ -129,6 +130,15 @@ std::optional<unsigned long> parse_count(std::string_view text) {
     unsigned long v = 0;
     const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
     if (ec != std::errc() || p != text.data() + text.size() || text.empty()) return std::nullopt;
+    return v;
+}
+
+std::optional<double> parse_tick(std::string_view text) {
+    double v = 0;
+    const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v) || v < 0 || v > 2147483647.0) {
+        return std::nullopt;
+    }
     return v;
 }
 

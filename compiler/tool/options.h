@@ -46,4 +46,8 @@ private:
 /// Parses a non-negative integer option value; nullopt when malformed.
 [[nodiscard]] std::optional<unsigned long> parse_count(std::string_view text);
 
+/// Parses a tick option value: a finite number from 0 to 2^31 - 1
+/// (fractions allowed); nullopt when malformed or out of range.
+[[nodiscard]] std::optional<double> parse_tick(std::string_view text);
+
 }  // namespace hsfanim::tool

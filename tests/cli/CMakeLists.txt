@@ -271,3 +271,73 @@ hsfanim_cli_test(examples_lint_clean EXIT 0 NOMATCH "." ARGS lint -Werror ${exam
 hsfanim_cli_test(examples_compile EXIT 0 NOMATCH "." ARGS compile --check -Werror ${examples})
 hsfanim_cli_test(examples_button_click EXIT 0 MATCH "\"tick\": 30, .*\"SPATH:MODEL/yard/gate\": .\"translation\": .0, 2, 0.*\"open\": .\"running\": false, \"finished\": true"
   ARGS play ${examples}/button.xml --events ${examples}/button.events --at 30)
+
+# ---- hsfanim plot -----------------------------------------------------------------------------
+# The SVG of the examples: well-formed (xmllint), with the panels, keyframes, cycles and
+# annotations expected; the button (with its click) byte for byte as tests/plot/button.svg; the
+# README's picture (docs/plot-door.svg) current; and rendered by librsvg to a PNG of the SVG's size.
+set(plot_dir ${PROJECT_SOURCE_DIR}/tests/plot)
+set(plot_out ${CMAKE_CURRENT_BINARY_DIR}/plot)
+file(MAKE_DIRECTORY ${plot_out})
+# hsfanim_plot_test(NAME ARGS "a|b" [COUNTS "N:xpath|..."] [GOLDEN file]): tests/plot/check_svg.cmake.
+function(hsfanim_plot_test name)
+  cmake_parse_arguments(P "" "ARGS;COUNTS;GOLDEN" "" ${ARGN})
+  set(defs "")
+  if(P_GOLDEN)
+    list(APPEND defs -DGOLDEN=${P_GOLDEN})
+  endif()
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DHSFANIM=$<TARGET_FILE:hsfanim>" "-DARGS=${P_ARGS}" -DOUT=${plot_out}/${name}.svg
+                   -DXMLLINT=${XMLLINT} "-DCOUNTS=${P_COUNTS}" ${defs} -P ${plot_dir}/check_svg.cmake)
+endfunction()
+set(panel "//*[local-name()='g' and @class='panel']")
+hsfanim_plot_test(plot_door ARGS "${examples}/door.xml"
+  COUNTS "1:${panel}|1:${panel}[@data-target='SPATH:MODEL/house/front_door' and @data-channel='rotation']|3:${panel}//*[@class='series']|15:${panel}//*[@class='key']|2:${panel}//*[@class='cycle']|3:${panel}//*[@class='cycle-boundary']|1:${panel}//*[text()='backward passes']|0:${panel}//*[@class='annotation']")
+hsfanim_plot_test(plot_button_events ARGS "${examples}/button.xml|--events|${examples}/button.events"
+  COUNTS "2:${panel}|1:${panel}[@data-target='SPATH:MODEL/panel/button' and @data-channel='position']|1:${panel}[@data-target='SPATH:MODEL/yard/gate' and @data-channel='position']|9:${panel}[@data-target='SPATH:MODEL/panel/button']//*[@class='key']|6:${panel}[@data-target='SPATH:MODEL/yard/gate']//*[@class='key']|1:${panel}[@data-target='SPATH:MODEL/yard/gate']//*[local-name()='circle' and @class='key' and @cx='760' and @cy='352.82']|3:${panel}[@data-target='SPATH:MODEL/yard/gate']//*[local-name()='circle' and @class='key' and @cx='326.67' and @cy='489.18']|0:${panel}//*[@class='cycle']|1://*[@class='annotation' and @data-kind='event' and @data-tick='2']|1://*[@class='annotation' and @data-kind='start' and @data-tick='2']|1://*[@class='annotation' and @data-kind='start' and @data-tick='10']|1://*[@class='title' and text()='button.xml']"
+  GOLDEN ${plot_dir}/button.svg)
+# Without the click nothing starts: the panels are flat and there is no lane.
+hsfanim_plot_test(plot_button_no_events ARGS "${examples}/button.xml|--to|30"
+  COUNTS "2:${panel}|0://*[@class='annotation']|0:${panel}//*[@class='key']")
+hsfanim_plot_test(plot_door_picture ARGS "${examples}/door.xml" COUNTS "1:${panel}" GOLDEN ${PROJECT_SOURCE_DIR}/docs/plot-door.svg)
+hsfanim_plot_test(plot_wheels_one_animation ARGS "${examples}/wheels.xml|--animation|car/spin|--from|10|--to|20"
+  COUNTS "1:${panel}|1:${panel}[@data-target='SPATH:MODEL/car/wheel_fl' and @data-channel='rotation']|0:${panel}//*[@class='key']")
+hsfanim_plot_test(plot_morph ARGS "${examples}/morph.xml"
+  COUNTS "2:${panel}|1:${panel}[@data-channel='vertex morph']|1:${panel}[@data-channel='colour morph']")
+add_test(NAME cli.plot_png
+         COMMAND ${plot_dir}/png_size.sh $<TARGET_FILE:hsfanim> ${examples}/button.xml ${plot_out}/png
+                 --events ${examples}/button.events)
+set_tests_properties(cli.plot_png PROPERTIES SKIP_RETURN_CODE 77)
+add_custom_target(update-plot-pictures
+  COMMAND ${CMAKE_COMMAND} "-DHSFANIM=$<TARGET_FILE:hsfanim>" "-DARGS=${examples}/door.xml" -DOUT=${plot_out}/door.svg
+          -DGOLDEN=${PROJECT_SOURCE_DIR}/docs/plot-door.svg -DUPDATE=1 -P ${plot_dir}/check_svg.cmake
+  COMMAND ${CMAKE_COMMAND} "-DHSFANIM=$<TARGET_FILE:hsfanim>"
+          "-DARGS=${examples}/button.xml|--events|${examples}/button.events" -DOUT=${plot_out}/button.svg
+          -DGOLDEN=${plot_dir}/button.svg -DUPDATE=1 -P ${plot_dir}/check_svg.cmake
+  DEPENDS hsfanim
+  COMMENT "Rewriting docs/plot-door.svg and tests/plot/button.svg"
+  VERBATIM)
+
+hsfanim_cli_test(plot_help EXIT 0 MATCH "Usage: hsfanim plot.*--target T.*--events FILE.*Exit status: 0 written" ARGS plot --help)
+hsfanim_cli_test(help_lists_plot EXIT 0 MATCH "migrate .*\n  plot  " ARGS --help)
+hsfanim_cli_test(plot_no_input EXIT 2 MATCH "hsfanim plot: needs exactly one input file" ARGS plot -o x.svg)
+hsfanim_cli_test(plot_no_output EXIT 2 MATCH "hsfanim plot: no output: give -o OUT.svg" ARGS plot data/ok.xml)
+hsfanim_cli_test(plot_bad_range EXIT 2 MATCH "--to must be after --from" ARGS plot data/ok.xml --from 5 --to 5 -o x.svg)
+hsfanim_cli_test(plot_bad_tick EXIT 2 MATCH "--from needs a tick" ARGS plot data/ok.xml --from x -o x.svg)
+hsfanim_cli_test(plot_unknown_target EXIT 2
+  MATCH "hsfanim plot: no target 'TOB:dor' in '.*door.xml'; did you mean 'TOB:door'\\?"
+  ARGS plot ${examples}/door.xml --target TOB:dor -o ${plot_out}/never.svg)
+hsfanim_cli_test(plot_unknown_animation EXIT 2 MATCH "no animation 'car/spun' in '.*wheels.xml'; did you mean 'car/spin'\\?"
+  ARGS plot ${examples}/wheels.xml --animation car/spun -o ${plot_out}/never.svg)
+hsfanim_cli_test(plot_output_is_input EXIT 2 MATCH "output 'data/ok.xml' is the input itself" ARGS plot data/ok.xml -o data/ok.xml)
+hsfanim_cli_test(plot_invalid_xml EXIT 1 MATCH "TICK_NOT_INCREASING" ARGS plot data/bad_ticks.xml -o ${plot_out}/never.svg)
+hsfanim_cli_test(plot_corrupt EXIT 1 MATCH "corrupt.hsfa: .*\\[malformed\\]" ARGS plot data/corrupt.hsfa -o ${plot_out}/never.svg)
+hsfanim_cli_test(plot_missing EXIT 3 MATCH "hsfanim plot: cannot read 'missing.hsfa'" ARGS plot missing.hsfa -o ${plot_out}/never.svg)
+hsfanim_cli_test(plot_bad_events EXIT 3 MATCH "hsfanim plot: 'data/ok.xml' is not a JSON list of events"
+  ARGS plot ${examples}/button.xml --events data/ok.xml -o ${plot_out}/never.svg)
+hsfanim_cli_test(plot_unwritable EXIT 3 MATCH "hsfanim plot: cannot write 'data/ok.xml/x.svg': Not a directory"
+  ARGS plot data/ok.xml -o data/ok.xml/x.svg)
+hsfanim_cli_test(plot_stdout EXIT 0 MATCH "^<\\?xml version=\"1.0\" encoding=\"UTF-8\"\\?>\n<svg .*</svg>\n$" ARGS plot data/ok.xml -o -)
+hsfanim_cli_test(plot_never_written EXIT 3 MATCH "cannot read" ARGS dump ${plot_out}/never.svg)
+set_tests_properties(cli.plot_never_written PROPERTIES DEPENDS
+  "cli.plot_unknown_target;cli.plot_unknown_animation;cli.plot_invalid_xml;cli.plot_corrupt;cli.plot_missing;cli.plot_bad_events")

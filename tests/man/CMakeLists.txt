@@ -18,3 +18,4 @@ add_test(NAME man.hsfanim-format
                  -P ${PROJECT_SOURCE_DIR}/tests/man/check_format_page.cmake)
 hsfanim_man_test(hsfanim-decompile decompile ${PROJECT_SOURCE_DIR}/man/hsfanim-decompile.1)
 hsfanim_man_test(hsfanim-migrate migrate ${PROJECT_SOURCE_DIR}/man/hsfanim-migrate.1)
+hsfanim_man_test(hsfanim-plot plot ${PROJECT_SOURCE_DIR}/man/hsfanim-plot.1)

@@ -1,0 +1,37 @@
+# cmake -DHSFANIM=prog -DARGS="a|b|c" -DOUT=out.svg -DXMLLINT=xmllint [-DCOUNTS="N:xpath|N:xpath"]
+#       [-DGOLDEN=file.svg] -P check_svg.cmake
+# Runs `hsfanim plot ARGS -o OUT`, checks with xmllint that OUT is well-formed
+# XML, that each XPath counts N nodes in it, and that it equals GOLDEN
+# byte for byte. With -DUPDATE=1 it rewrites GOLDEN instead.
+string(REPLACE "|" ";" args "${ARGS}")
+execute_process(COMMAND ${HSFANIM} plot ${args} -o ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "hsfanim plot ${args}: exit status ${rc}\n${out}${err}")
+endif()
+if(UPDATE)
+  configure_file(${OUT} ${GOLDEN} COPYONLY)
+  return()
+endif()
+execute_process(COMMAND ${XMLLINT} --noout ${OUT} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${OUT} is not well-formed XML:\n${err}")
+endif()
+string(REPLACE "|" ";" counts "${COUNTS}")
+foreach(c IN LISTS counts)
+  string(FIND "${c}" ":" colon)
+  string(SUBSTRING "${c}" 0 ${colon} want)
+  math(EXPR after "${colon} + 1")
+  string(SUBSTRING "${c}" ${after} -1 xpath)
+  execute_process(COMMAND ${XMLLINT} --xpath "count(${xpath})" ${OUT} OUTPUT_VARIABLE got RESULT_VARIABLE rc)
+  string(STRIP "${got}" got)
+  if(NOT got STREQUAL want)
+    message(FATAL_ERROR "${OUT}: count(${xpath}) is '${got}', expected ${want}")
+  endif()
+endforeach()
+if(DEFINED GOLDEN)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT} ${GOLDEN} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${OUT} differs from ${GOLDEN}; if the change is meant, "
+                        "rebuild the target update-plot-pictures and review the diff")
+  endif()
+endif()
