@@ -10,6 +10,7 @@ option(HSFANIM_BUILD_TESTS "Build the tests" ${HSFANIM_MASTER_PROJECT})
 option(HSFANIM_INSTALL "Generate the install target" ${HSFANIM_MASTER_PROJECT})
 option(HSFANIM_WERROR "Treat warnings as errors" OFF)
 option(HSFANIM_FUZZ_WITH_LIBFUZZER "Link the fuzz targets with libFuzzer (clang) instead of the replay main" OFF)
+option(HSFANIM_BUILD_BENCHMARKS "With the tests, build the Google Benchmark programs of tests/bench (skipped when libbenchmark is missing)" ON)
 set(HSFANIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 set(CMAKE_CXX_STANDARD 20)
