@@ -9,6 +9,7 @@ add_library(hsfanim_lower STATIC
   src/lower/keys.cpp
   src/lower/plan.cpp
   src/lower/quantize.cpp
+  src/lower/packing.cpp
   src/lower/emit.cpp)
 add_library(hsfanim::lower ALIAS hsfanim_lower)
 target_include_directories(hsfanim_lower PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -8,6 +8,7 @@ add_library(hsfanim_rt STATIC
   src/curves.cpp
   src/quat.cpp
   src/keys.cpp
+  src/ticks.cpp
   src/channels.cpp
   src/camera.cpp
   src/sensors.cpp

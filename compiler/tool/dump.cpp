@@ -11,9 +11,10 @@
 // absent vectors print as [], absent strings as "", absent structs as their
 // documented defaults (null where the interpolator's kind has no such field).
 // Floats are printed in their shortest round-trip form; string-table indices
-// are printed, and next to them the strings they name; quantized keys are
-// printed as stored (quant_keys, the packed bytes), and next to them the
-// floats they decode to (decoded_values). An .xml input is
+// are printed, and next to them the strings they name; decimal and quantized
+// keys are printed as stored (dec_keys, quant_keys: the packed bytes), and
+// next to them the floats they decode to (decoded_values); packed ticks
+// likewise (tick_keys, and decoded_ticks). An .xml input is
 // compiled in memory first (lint's checks with default options).
 #include <array>
 #include <cctype>
@@ -36,6 +37,7 @@
 #include "hsfanim/rt/integrity.h"
 #include "hsfanim/rt/keys.h"
 #include "hsfanim/rt/program.h"
+#include "hsfanim/rt/ticks.h"
 #include "options.h"
 #include "read_bytes.h"
 #include "report.h"
@@ -164,14 +166,14 @@ json string_list(const fbs::Vector<fbs::Offset<fbs::String>>* v) {
     return out;
 }
 
-// A quantized interpolator's keys as they decode (rt::key_value, what
-// plays), beside the stored integers as string_values is beside strings;
-// empty when the keys are exact floats (`values` shows them).
+// A decimal or quantized interpolator's keys as they decode (rt::key_value,
+// what plays), beside the stored integers as string_values is beside
+// strings; empty when the keys are floats (`values` shows them).
 json decoded(const rt::Program& program, std::uint32_t interpolator) {
     json out = json::array();
     const fb::Interpolator* ip = program.document().interpolators()->Get(interpolator);
     const std::uint32_t stride = rt::key_stride(program, interpolator);
-    if (ip->quant_bits() == 0 || stride == 0) return out;
+    if ((ip->quant_bits() == 0 && ip->dec_base() == nullptr) || stride == 0) return out;
     float key[rt::max_key_floats];
     for (std::uint32_t k = 0; k < ip->key_count(); ++k) {
         if (!rt::key_value(program, interpolator, k, key)) break;
@@ -219,9 +221,19 @@ json to_json(const rt::Program& program) {
     j["timelines"] = json::array();
     for (std::size_t i = 0; i < len(d.timelines()); ++i) {
         const fb::Timeline* t = d.timelines()->Get(static_cast<fbs::uoffset_t>(i));
+        json decoded_ticks = json::array();
+        if (t->tick_count() != 0) {
+            const rt::Ticks ticks(*t);
+            for (std::uint32_t k = 0; k < ticks.size(); ++k) decoded_ticks.push_back(ticks[k]);
+        }
         j["timelines"].push_back(json{{"ticks", scalars(t->ticks())},
                                       {"modifiers", modifiers(t->modifiers())},
-                                      {"tcb", tcb(t->tcb())}});
+                                      {"tcb", tcb(t->tcb())},
+                                      {"tick_count", t->tick_count()},
+                                      {"tick_base", t->tick_base()},
+                                      {"tick_bits", t->tick_bits()},
+                                      {"tick_keys", scalars(t->tick_keys())},
+                                      {"decoded_ticks", decoded_ticks}});
     }
 
     j["interpolators"] = json::array();
@@ -260,6 +272,10 @@ json to_json(const rt::Program& program) {
         x["quant_min"] = floats(ip->quant_min());
         x["quant_step"] = floats(ip->quant_step());
         x["quant_keys"] = scalars(ip->quant_keys());
+        x["dec_digits"] = ip->dec_digits();
+        x["dec_base"] = scalars(ip->dec_base());
+        x["dec_bits"] = scalars(ip->dec_bits());
+        x["dec_keys"] = scalars(ip->dec_keys());
         x["decoded_values"] = decoded(program, static_cast<std::uint32_t>(i));
         j["interpolators"].push_back(std::move(x));
     }

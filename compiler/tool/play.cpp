@@ -38,6 +38,7 @@
 #include "hsfanim/model/load.h"
 #include "hsfanim/rt/player.h"
 #include "hsfanim/rt/program.h"
+#include "hsfanim/rt/ticks.h"
 #include "options.h"
 #include "report.h"
 
@@ -255,16 +256,15 @@ double default_end(const rt::Program& p, const rt::Player& player) {
         const fb::Animation* a = d.animations()->Get(i);
         double length = 0;
         if (a->timeline() >= 0) {
-            const auto* ticks = d.timelines()->Get(static_cast<flatbuffers::uoffset_t>(a->timeline()))->ticks();
-            length = ticks->Get(ticks->size() - 1);
+            const rt::Ticks ticks(*d.timelines()->Get(static_cast<flatbuffers::uoffset_t>(a->timeline())));
+            length = ticks.back();
             for (std::uint32_t k = 0; k < a->interpolator_count(); ++k) {
                 const fb::Interpolator* ip = d.interpolators()->Get(a->first_interpolator() + k);
-                if (ip->keys_per_tick() > 1 && ticks->size() > 1) {
+                if (ip->keys_per_tick() > 1 && ticks.size() > 1) {
                     const double x = static_cast<double>(ip->key_count() - 1) / ip->keys_per_tick();
-                    const double n1 = ticks->size() - 1;
-                    length = std::max(length, ticks->Get(ticks->size() - 1) +
-                                                  (x - n1) * (static_cast<double>(ticks->Get(ticks->size() - 1)) -
-                                                              ticks->Get(ticks->size() - 2)));
+                    const double n1 = static_cast<double>(ticks.size() - 1);
+                    length = std::max(length, ticks.back() + (x - n1) * (static_cast<double>(ticks.back()) -
+                                                                         ticks[ticks.size() - 2]));
                 }
             }
         }

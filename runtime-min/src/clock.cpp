@@ -21,7 +21,7 @@
 
 namespace hsfanim::rt {
 
-TimelinePos locate(std::span<const std::uint32_t> ticks, double r, std::uint32_t hint) {
+TimelinePos locate(const Ticks& ticks, double r, std::uint32_t hint) {
     TimelinePos out;
     const std::size_t n = ticks.size();
     if (n == 0 || r < ticks[0]) {
@@ -55,9 +55,7 @@ TimelinePos locate(std::span<const std::uint32_t> ticks, double r, std::uint32_t
     } else if (hint + 2 < n && ticks[hint + 1] < r && r <= ticks[hint + 2]) {
         i = hint + 2;
     } else {
-        const auto it = std::lower_bound(ticks.begin() + 1, ticks.end(), r,
-                                         [](std::uint32_t t, double v) { return t < v; });
-        i = static_cast<std::size_t>(it - ticks.begin());
+        i = ticks.lower_bound(1, r);
     }
     if (r == ticks[0]) i = 1;
     out.k = static_cast<std::uint32_t>(i - 1);
@@ -65,7 +63,7 @@ TimelinePos locate(std::span<const std::uint32_t> ticks, double r, std::uint32_t
     return out;
 }
 
-double time_of(std::span<const std::uint32_t> ticks, double x) {
+double time_of(const Ticks& ticks, double x) {
     const std::size_t n = ticks.size();
     if (n == 0) return 0;
     if (n == 1) return ticks[0] + std::max(0.0, x);
@@ -100,7 +98,7 @@ KeySegment key_segment(double x, std::uint32_t key_count, std::uint32_t keys_per
     return out;
 }
 
-double ease_ends(double x, std::span<const std::uint32_t> ticks, double end, double accel, double decel) {
+double ease_ends(double x, const Ticks& ticks, double end, double accel, double decel) {
     if (ticks.empty() || (accel <= 0 && decel <= 0)) return x;
     const double t0 = ticks[0];
     const std::size_t n = ticks.size();
@@ -119,7 +117,7 @@ double ease_ends(double x, std::span<const std::uint32_t> ticks, double end, dou
     return x;
 }
 
-Phase phase(double r, std::span<const std::uint32_t> ticks, double end, std::uint32_t loop, bool rloop, double accel,
+Phase phase(double r, const Ticks& ticks, double end, std::uint32_t loop, bool rloop, double accel,
             double decel) {
     Phase out;
     if (r < 0) return out;

@@ -62,15 +62,27 @@ inline bool quantizable(fb::InterpolatorKind k, unsigned bits) {
     }
 }
 
-/// `n` bits (1..16) of `data` starting at bit `pos`, least significant first
-/// (schema: "Quantized keys"). Reads only the (at most 3) bytes those bits
-/// lie in.
+/// `n` bits (0..32) of `data` starting at bit `pos`, least significant first
+/// (schema: "Quantized keys", "Decimal keys"). Reads only the (at most 5)
+/// bytes those bits lie in; 0 bits read nothing and give 0.
 inline std::uint32_t read_bits(const std::uint8_t* data, std::uint64_t pos, unsigned n) {
+    if (n == 0) return 0;
     const std::uint64_t last = (pos + n - 1) >> 3;
-    std::uint32_t word = 0;
+    std::uint64_t word = 0;
     unsigned shift = 0;
-    for (std::uint64_t b = pos >> 3; b <= last; ++b, shift += 8) word |= std::uint32_t{data[b]} << shift;
-    return (word >> (pos & 7U)) & ((1U << n) - 1U);
+    for (std::uint64_t b = pos >> 3; b <= last; ++b, shift += 8) word |= std::uint64_t{data[b]} << shift;
+    return static_cast<std::uint32_t>((word >> (pos & 7U)) & ((std::uint64_t{1} << n) - 1U));
+}
+
+/// P1: the largest dec_digits, so that 10^d is an exact double.
+inline constexpr unsigned max_dec_digits = 22;
+
+/// 10^d for d in 0..max_dec_digits, exact in double.
+inline double pow10(unsigned d) {
+    static constexpr double table[max_dec_digits + 1] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                                         1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                                         1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    return table[d];
 }
 
 }  // namespace hsfanim::rt::layout

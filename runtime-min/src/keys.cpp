@@ -1,7 +1,11 @@
-// Decoding keys (hsfanim/rt/keys.h; the encoding is schema/hsfanim.fbs's
-// "Quantized keys").
+// Decoding keys (hsfanim/rt/keys.h; the encodings are schema/hsfanim.fbs's
+// "Decimal keys" and "Quantized keys").
 //
-// The arithmetic is fixed here and nowhere else: a vector component is
+// The arithmetic is fixed here and nowhere else: a decimal component is
+// (base + q) / 10^d, one division of two exact doubles (|base + q| < 2^33,
+// 10^d exact for d <= 22) rounded to float once, so it is the same on every
+// IEEE machine; the compiler checks, with this code, that it gives back each
+// key's float exactly. A quantized vector component is
 // min + step * q in double, rounded to float once; a smallest-three component
 // is (q - h) / (h - 1) / sqrt(2) with h = 2^(bits-1), and the largest
 // component sqrt(1 - sum of squares) (clamped at 0, which a verified buffer
@@ -20,6 +24,11 @@ float dequantize(float min, float step, std::uint32_t q) {
     return static_cast<float>(double{min} + double{step} * q);
 }
 
+float decimal_value(std::int32_t base, unsigned digits, std::uint32_t q) {
+    const auto k = static_cast<double>(std::int64_t{base} + std::int64_t{q});
+    return static_cast<float>(k / layout::pow10(digits));
+}
+
 double dequantize_small(std::uint32_t q, unsigned bits) {
     const double h = static_cast<double>(std::uint32_t{1} << (bits - 1));
     return (static_cast<double>(q) - h) / (h - 1) * (1 / std::numbers::sqrt2);
@@ -29,6 +38,11 @@ KeyReader::KeyReader(const fb::Interpolator& ip) {
     const fb::InterpolatorKind kind = ip.kind();
     if (layout::string_keys(kind)) return;
     stride_ = layout::stride(kind);
+    if (ip.dec_base() != nullptr) {
+        *this = decimal(ip.dec_keys() != nullptr ? ip.dec_keys()->data() : nullptr, ip.dec_base()->data(),
+                        ip.dec_bits()->data(), stride_, ip.dec_digits());
+        return;
+    }
     bits_ = ip.quant_bits();
     if (bits_ == 0) {
         values_ = ip.values() != nullptr ? ip.values()->data() : nullptr;
@@ -69,7 +83,27 @@ KeyReader KeyReader::quaternions(const std::uint8_t* packed, unsigned bits) {
     return r;
 }
 
+KeyReader KeyReader::decimal(const std::uint8_t* packed, const std::int32_t* base, const std::uint8_t* widths,
+                             std::uint32_t stride, unsigned digits) {
+    KeyReader r;
+    r.packed_ = packed;
+    r.base_ = base;
+    r.widths_ = widths;
+    r.stride_ = stride;
+    r.digits_ = digits;
+    for (std::uint32_t i = 0; i < stride; ++i) r.record_bits_ += widths[i];
+    return r;
+}
+
 void KeyReader::read(std::uint32_t key, float* out) const {
+    if (base_ != nullptr) {
+        std::uint64_t at = std::uint64_t{key} * record_bits_;
+        for (std::uint32_t i = 0; i < stride_; ++i) {
+            out[i] = decimal_value(base_[i], digits_, layout::read_bits(packed_, at, widths_[i]));
+            at += widths_[i];
+        }
+        return;
+    }
     if (bits_ == 0) {
         const float* v = values_ + std::uint64_t{key} * stride_;
         for (std::uint32_t i = 0; i < stride_; ++i) out[i] = v[i];

@@ -319,8 +319,7 @@ std::optional<Player> Player::create(const Program& program) {
         a.first_channel = c;
         a.channel_count = fa->interpolator_count();
         if (fa->timeline() >= 0) {
-            const auto* ticks = d.timelines()->Get(static_cast<uoffset_t>(fa->timeline()))->ticks();
-            a.ticks = std::span<const std::uint32_t>(ticks->data(), ticks->size());
+            a.ticks = Ticks(*d.timelines()->Get(static_cast<uoffset_t>(fa->timeline())));
             const fb::Timeline* tl = d.timelines()->Get(static_cast<uoffset_t>(fa->timeline()));
             if (tl->modifiers() != nullptr) a.tl_mods = tl->modifiers()->Get(0);
             if (tl->tcb() != nullptr) a.tl_tcb = tl->tcb()->Get(0);

@@ -18,6 +18,7 @@
 #include "hsfanim/fb/hsfanim_generated.h"
 #include "hsfanim/rt/integrity.h"
 #include "hsfanim/rt/keys.h"
+#include "hsfanim/rt/ticks.h"
 #include "key_layout.h"
 
 namespace hsfanim::rt {
@@ -107,16 +108,49 @@ private:
         return true;
     }
 
+    // A bit stream of `total` bits (quantized keys, decimal keys, packed
+    // ticks): exactly ceil(total / 8) bytes (absent when 0), and the bits of
+    // its last byte past the last record 0, so that each stream has one
+    // encoding. `rule` and `what` name it in the message.
+    bool bit_stream(const fbs::Vector<std::uint8_t>* packed, std::uint64_t total, const char* rule,
+                    const char* what, std::size_t i) {
+        if (len(packed) != (total + 7) / 8 || (total == 0 && packed != nullptr)) {
+            return fail("%s: %s %zu has %zu bytes of packed data, not %llu", rule, what, i, len(packed),
+                        static_cast<unsigned long long>((total + 7) / 8));
+        }
+        if (total % 8 != 0 && (packed->Get(u(len(packed) - 1)) >> (total % 8)) != 0) {
+            return fail("%s: %s %zu has bits set past its last record", rule, what, i);
+        }
+        return true;
+    }
+
+    // T3: the fields of packed ticks, which Ticks then reads safely.
+    bool packed_ticks(const fb::Timeline& t, std::size_t i) {
+        if (t.tick_count() == 0) {
+            if (t.tick_base() != 0 || t.tick_bits() != 0 || t.tick_keys() != nullptr) {
+                return fail("T3: timeline %zu is not packed but has packed ticks", i);
+            }
+            return true;
+        }
+        if (t.ticks()->size() != 0) return fail("T3: timeline %zu has packed ticks beside plain ones", i);
+        if (t.tick_bits() == 0 || t.tick_bits() > 32) return fail("T3: timeline %zu has a tick width of %u bits", i, unsigned{t.tick_bits()});
+        const std::uint64_t total = std::uint64_t{t.tick_count()} * t.tick_bits();
+        const auto* packed = t.tick_keys();
+        if (!bit_stream(packed, total, "T3", "timeline", i)) return false;
+        return true;
+    }
+
     bool timelines() {
         for (std::size_t i = 0; i < len(d_.timelines()); ++i) {
             const fb::Timeline* t = d_.timelines()->Get(u(i));
-            const auto* ticks = t->ticks();
-            if (ticks->size() == 0) return fail("T1: timeline %zu has no ticks", i);
-            for (fbs::uoffset_t k = 0; k < ticks->size(); ++k) {
-                if (ticks->Get(k) > 2147483647U) return fail("T1: timeline %zu has a tick of 2^31 or more", i);
-                if (k > 0 && ticks->Get(k) <= ticks->Get(k - 1)) return fail("T1: timeline %zu has ticks that do not increase", i);
+            if (!packed_ticks(*t, i)) return false;
+            const Ticks ticks(*t);
+            if (ticks.empty()) return fail("T1: timeline %zu has no ticks", i);
+            for (std::uint32_t k = 0; k < ticks.size(); ++k) {
+                if (ticks[k] > 2147483647U) return fail("T1: timeline %zu has a tick of 2^31 or more", i);
+                if (k > 0 && ticks[k] <= ticks[k - 1]) return fail("T1: timeline %zu has ticks that do not increase", i);
             }
-            if (!modifiers(t->modifiers(), t->tcb(), ticks->size(), "timeline", i)) return false;
+            if (!modifiers(t->modifiers(), t->tcb(), ticks.size(), "timeline", i)) return false;
         }
         return true;
     }
@@ -138,13 +172,7 @@ private:
         const std::uint32_t n = stride(kind);
         const std::uint64_t total = std::uint64_t{ip.key_count()} * quant_record_bits(quat, n, bits);
         const auto* packed = ip.quant_keys();
-        if (len(packed) != (total + 7) / 8) {
-            return fail("Q2: interpolator %zu has %zu bytes of quantized keys, not %llu", i, len(packed),
-                        static_cast<unsigned long long>((total + 7) / 8));
-        }
-        if (total % 8 != 0 && (packed->Get(u(len(packed) - 1)) >> (total % 8)) != 0) {
-            return fail("Q2: interpolator %zu has bits set past its last quantized key", i);
-        }
+        if (!bit_stream(packed, total, "Q2", "interpolator", i)) return false;
         if (quat) {
             if (ip.quant_min() != nullptr || ip.quant_step() != nullptr) {
                 return fail("Q3: interpolator %zu (QuatRot) has a quantization range", i);
@@ -183,6 +211,49 @@ private:
         return true;
     }
 
+    // P1-P3 of a decimal interpolator (dec_base present). Lengths and ranges
+    // are O(1) per component; quaternions are decoded once per key, as exact
+    // ones are checked once per key.
+    bool decimal(const fb::Interpolator& ip, std::size_t i) {
+        const fb::InterpolatorKind kind = ip.kind();
+        if (string_keys(kind) || ip.quant_bits() != 0 || ip.quant_min() != nullptr || ip.quant_step() != nullptr ||
+            ip.quant_keys() != nullptr || ip.values() != nullptr || ip.strings() != nullptr) {
+            return fail("P1: interpolator %zu (%s) has decimal keys beside other keys", i,
+                        fb::EnumNameInterpolatorKind(kind));
+        }
+        const std::uint32_t n = stride(kind);
+        if (ip.dec_digits() > layout::max_dec_digits) return fail("P1: interpolator %zu has too many decimals", i);
+        if (len(ip.dec_base()) != n || len(ip.dec_bits()) != n) {
+            return fail("P2: interpolator %zu does not have %u decimal bases and widths", i, n);
+        }
+        std::uint64_t record = 0;
+        for (std::uint32_t c = 0; c < n; ++c) {
+            const unsigned bits = ip.dec_bits()->Get(c);
+            if (bits > 32) return fail("P2: interpolator %zu has a decimal width over 32 bits", i);
+            record += bits;
+            const std::int32_t base = ip.dec_base()->Get(c);
+            const auto top = static_cast<std::uint32_t>((std::uint64_t{1} << bits) - 1);
+            if (!finite(decimal_value(base, ip.dec_digits(), 0)) ||
+                !finite(decimal_value(base, ip.dec_digits(), top))) {
+                return fail("P3: interpolator %zu has a decimal range that is not finite", i);
+            }
+        }
+        const std::uint64_t total = std::uint64_t{ip.key_count()} * record;
+        const auto* packed = ip.dec_keys();
+        if (!bit_stream(packed, total, "P2", "interpolator", i)) return false;
+        if (kind == fb::InterpolatorKind::QuatRot) {
+            const KeyReader keys(ip);
+            for (std::uint32_t k = 0; k < ip.key_count(); ++k) {
+                float q[4];
+                keys.read(k, q);
+                if (!unit(q[0], q[1], q[2], q[3])) {
+                    return fail("interpolator %zu has a quaternion that is not a unit one", i);
+                }
+            }
+        }
+        return true;
+    }
+
     bool interpolators() {
         const std::size_t strings = len(d_.strings());
         for (std::size_t i = 0; i < len(d_.interpolators()); ++i) {
@@ -192,7 +263,11 @@ private:
             if (ip->key_count() == 0 || ip->keys_per_tick() == 0) return fail("I1: interpolator %zu has no keys", i);
             if (ip->key_count() > 0x7fffffffU) return fail("I1: interpolator %zu has too many keys", i);
             const std::uint64_t items = std::uint64_t{ip->key_count()} * stride(kind);
-            if (ip->quant_bits() != 0) {
+            if (ip->dec_base() != nullptr) {
+                if (!decimal(*ip, i)) return false;
+            } else if (ip->dec_digits() != 0 || ip->dec_bits() != nullptr || ip->dec_keys() != nullptr) {
+                return fail("P1: interpolator %zu is not decimal but has decimal keys", i);
+            } else if (ip->quant_bits() != 0) {
                 if (!quantized(*ip, i)) return false;
             } else if (ip->quant_min() != nullptr || ip->quant_step() != nullptr ||
                        ip->quant_keys() != nullptr) {
@@ -270,7 +345,7 @@ private:
                 return fail("animation %zu has a time of 2^31 ticks or more", i);
             }
             if (a->timeline() >= 0) {
-                const std::uint64_t ticks = d_.timelines()->Get(u(static_cast<std::size_t>(a->timeline())))->ticks()->size();
+                const std::uint64_t ticks = Ticks(*d_.timelines()->Get(u(static_cast<std::size_t>(a->timeline())))).size();
                 for (std::uint32_t k = 0; k < a->interpolator_count(); ++k) {
                     const fb::Interpolator* ip = d_.interpolators()->Get(a->first_interpolator() + k);
                     const bool ok = ip->keys_per_tick() == 1 ? ip->key_count() <= ticks

@@ -10,6 +10,7 @@
 
 #include "hsfanim/fb/hsfanim_generated.h"
 #include "hsfanim/rt/keys.h"
+#include "hsfanim/rt/ticks.h"
 #include "hsfanim/rt/player.h"
 
 static_assert(FLATBUFFERS_LITTLEENDIAN, "runtime-min reads tick vectors in place (little-endian hosts)");
@@ -31,7 +32,7 @@ struct Channel {
 
 struct Anim {
     const fb::Animation* a = nullptr;
-    std::span<const std::uint32_t> ticks;
+    Ticks ticks;
     const fb::Modifier* tl_mods = nullptr;  // the timeline's entry modifiers in place, or null
     const fb::Tcb* tl_tcb = nullptr;        // the timeline's entry TCB parameters in place, or null
     double length = 0;  // the tick of its last key (a cycle runs from ticks[0] to it)

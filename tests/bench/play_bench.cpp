@@ -22,6 +22,7 @@
 #include "hsfanim/fb/hsfanim_generated.h"
 #include "hsfanim/rt/player.h"
 #include "hsfanim/rt/program.h"
+#include "hsfanim/rt/ticks.h"
 #include "inputs.h"
 
 namespace hsfanim::bench {
@@ -96,7 +97,8 @@ std::vector<double> random_ticks(const std::string& path) {
     if (auto program = rt::Program::open(bytes.data(), bytes.size(), nullptr)) {
         if (const auto* timelines = program->document().timelines()) {
             for (const fb::Timeline* t : *timelines) {
-                if (t->ticks()->size() > 0) end = std::max(end, t->ticks()->Get(t->ticks()->size() - 1));
+                const rt::Ticks ticks(*t);
+                if (!ticks.empty()) end = std::max(end, ticks.back());
             }
         }
     }

@@ -195,7 +195,7 @@ hsfanim_cli_test(compile_max_error_missing EXIT 2 MATCH "option '--max-error' ne
 hsfanim_cli_test(compile_stats_json EXIT 2 MATCH "--stats prints a table to standard output" ARGS compile --check --stats --format=json data/ok.xml)
 hsfanim_cli_test(compile_help_quantize EXIT 0 MATCH "--quantize=BITS.*--max-error E.*--stats" ARGS compile --help)
 hsfanim_cli_test(compile_stats_exact EXIT 0
-  MATCH "^data/ok.xml \\(not written\\): [0-9]+ bytes, format 1.0\n  section +bytes +%\n  header +[0-9]+ +[0-9.]+\n  strings .*\n  targets .*\n  timelines .*\n  keys, exact +[0-9]+ .*\n  keys, quantized +0 +0.0\n  interpolators, other .*\n  animations .*\n  sensors .*\n  trailer +12 .*\n  total +[0-9]+ +100.0\n$"
+  MATCH "^data/ok.xml \\(not written\\): [0-9]+ bytes, format 1.[02]\n  section +bytes +%\n  header +[0-9]+ +[0-9.]+\n  strings .*\n  targets .*\n  timelines .*\n  keys, floats +[0-9]+ .*\n  keys, decimal +[0-9]+ .*\n  keys, quantized +0 +0.0\n  interpolators, other .*\n  animations .*\n  sensors .*\n  trailer +12 .*\n  total +[0-9]+ +100.0\n$"
   ARGS compile --check --stats data/ok.xml)
 hsfanim_cli_test(compile_stats_quantized EXIT 0
   MATCH "squad.xml \\(not written\\): [0-9]+ bytes, format 1.1\n.*  keys, quantized +[1-9][0-9]* .*  tracks: 2 of 2 quantized \\(bits <= 16\\); their key data 112 -> [0-9]+ bytes\n  interpolator  kind +keys  bits  max error +key bytes  animation\n +[01]  QuatRot +[34] +[0-9]+  [0-9.e-]+ deg +[0-9]+  [a-z_]+\n +[01]  QuatRot"
@@ -205,7 +205,7 @@ hsfanim_cli_test(compile_stats_exact_tracks EXIT 0
   ARGS compile --check --quantize=4 --max-error=0.5 --stats ${corpus}/position/discrete.xml)
 hsfanim_compile_test(compile_quantize EXIT 0 NOMATCH "." ARGS compile --quantize ${corpus}/quaternion/squad.xml -o ${out}/squad_q.hsfa)
 hsfanim_compile_test(compile_quantize_dump AFTER compile_quantize EXIT 0
-  MATCH "\"minor\": 1\\}.*\"values\": \\[\\],.*\"quant_bits\": [1-9][0-9]*,\n +\"quant_min\": \\[\\],\n +\"quant_step\": \\[\\],\n +\"quant_keys\": \\[[0-9, ]+\\],\n +\"decoded_values\": \\[[-0-9., e]+\\]"
+  MATCH "\"minor\": 1\\}.*\"values\": \\[\\],.*\"quant_bits\": [1-9][0-9]*,\n +\"quant_min\": \\[\\],\n +\"quant_step\": \\[\\],\n +\"quant_keys\": \\[[0-9, ]+\\],\n +\"dec_digits\": 0,\n +\"dec_base\": \\[\\],\n +\"dec_bits\": \\[\\],\n +\"dec_keys\": \\[\\],\n +\"decoded_values\": \\[[-0-9., e]+\\]"
   ARGS dump ${out}/squad_q.hsfa)
 hsfanim_compile_test(compile_quantize_plays AFTER compile_quantize EXIT 0 MATCH "\"tick\": 10, .*\"SPATH:MODEL/rig/head\": .\"translation\": .0, 0, 0., \"rotation\": .0, 0.38" ARGS play --at 0,10 ${out}/squad_q.hsfa)
 hsfanim_compile_test(compile_quantize_stats_written EXIT 0 MATCH "squad.xml -> .*squad_q2.hsfa: [0-9]+ bytes, format 1.1" ARGS compile --quantize --max-error=0.01 --stats ${corpus}/quaternion/squad.xml -o ${out}/squad_q2.hsfa)

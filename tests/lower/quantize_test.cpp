@@ -132,15 +132,16 @@ lower::TrackReport check_track(const std::string& xml, const lower::LowerOptions
     const Measured m = measure(pe, pq);
     INFO("kind " << std::string(r.kind) << ", bits " << r.bits << ", reported " << r.max_error
                  << ", measured " << m.error);
-    CHECK(pe.minor_version() == lower::format_minor);
+    CHECK(pe.minor_version() == exact.report.format_minor);  // 1.0, or 1.2 with decimal keys
+    CHECK(pe.minor_version() != lower::format_minor_quantized);
     if (r.outcome != Outcome::quantized) {
         CHECK(ip.quant_bits() == 0);
         CHECK(m.error <= 1e-9);  // the same floats (the bytes are compared below)
-        CHECK(pq.minor_version() == lower::format_minor);
+        CHECK(pq.minor_version() == pe.minor_version());
         CHECK(quantized.bytes == exact.bytes);
         return r;
     }
-    CHECK(pq.minor_version() == lower::format_minor_quantized);
+    CHECK(pq.minor_version() >= lower::format_minor_quantized);  // 1.2 with packed ticks too
     CHECK(ip.quant_bits() == r.bits);
     CHECK(ip.values() == nullptr);
     CHECK(r.bits <= std::max(options.quantize.bits, ip.kind() == fb::InterpolatorKind::QuatRot ? 2U : 1U));

@@ -1,5 +1,6 @@
 // runtime-min time mapping (runtime-min/include/hsfanim/rt/clock.h): values by hand.
 #include "hsfanim/rt/clock.h"
+#include "hsfanim/rt/ticks.h"
 
 #include <doctest/doctest.h>
 
@@ -10,7 +11,8 @@ namespace rt = hsfanim::rt;
 using doctest::Approx;
 
 TEST_CASE("rt: tick to interval and fraction (reference 6.1)") {
-    const std::array<std::uint32_t, 4> t{0, 2, 8, 12};
+    const std::array<std::uint32_t, 4> t_items{0, 2, 8, 12};
+    const rt::Ticks t = rt::Ticks::plain(t_items);
     rt::TimelinePos p = rt::locate(t, 0);
     CHECK(!p.before);
     CHECK(p.k == 0);
@@ -26,14 +28,16 @@ TEST_CASE("rt: tick to interval and fraction (reference 6.1)") {
     CHECK(p.f == Approx(1));
     p = rt::locate(t, 14);  // past the end: the last interval (4 ticks) extended, x = 3 + 2/4
     CHECK(p.x() == Approx(3.5));
-    const std::array<std::uint32_t, 2> late{5, 10};
+    const std::array<std::uint32_t, 2> late_items{5, 10};
+    const rt::Ticks late = rt::Ticks::plain(late_items);
     CHECK(rt::locate(late, 3).before);
     // Any hint gives the same answer.
     for (std::uint32_t h = 0; h < 6; ++h) CHECK(rt::locate(t, 9, h).x() == Approx(2.25));
 }
 
 TEST_CASE("rt: timeline position to tick") {
-    const std::array<std::uint32_t, 4> t{0, 2, 8, 12};
+    const std::array<std::uint32_t, 4> t_items{0, 2, 8, 12};
+    const rt::Ticks t = rt::Ticks::plain(t_items);
     CHECK(rt::time_of(t, 0.5) == Approx(1));
     CHECK(rt::time_of(t, 1.5) == Approx(5));
     CHECK(rt::time_of(t, 3.5) == Approx(14));  // extended: 12 + 0.5 * 4
@@ -57,7 +61,8 @@ TEST_CASE("rt: keys per tick (DECISIONS 4)") {
 }
 
 TEST_CASE("rt: loop, ping-pong and finishing") {
-    const std::array<std::uint32_t, 2> t{0, 10};
+    const std::array<std::uint32_t, 2> t_items{0, 10};
+    const rt::Ticks t = rt::Ticks::plain(t_items);
     // Once: finished at the end, resting there.
     rt::Phase p = rt::phase(5, t, 10, 0, false, 0, 0);
     CHECK(p.position == Approx(5));
@@ -87,7 +92,8 @@ TEST_CASE("rt: loop, ping-pong and finishing") {
 
 TEST_CASE("rt: a cycle runs from the first tick, not from tick 0 (reference 6.3 [Q] not copied)") {
     // Timeline 5 15: a cycle is 10 ticks, 5..15; before 5 on the way in nothing applies.
-    const std::array<std::uint32_t, 2> t{5, 15};
+    const std::array<std::uint32_t, 2> t_items{5, 15};
+    const rt::Ticks t = rt::Ticks::plain(t_items);
     rt::Phase p = rt::phase(3, t, 15, 1, false, 0, 0);
     CHECK(!p.finished);
     CHECK(p.position == Approx(3));  // below t_0: locate says `before`
@@ -105,14 +111,16 @@ TEST_CASE("rt: a cycle runs from the first tick, not from tick 0 (reference 6.3 
     CHECK(p.finished);
     CHECK(p.position == Approx(5));  // back at its start
     // One tick only: finished at it.
-    const std::array<std::uint32_t, 1> one{4};
+    const std::array<std::uint32_t, 1> one_items{4};
+    const rt::Ticks one = rt::Ticks::plain(one_items);
     CHECK(!rt::phase(3, one, 4, 0, false, 0, 0).finished);
     CHECK(rt::phase(4, one, 4, 0, false, 0, 0).finished);
 }
 
 TEST_CASE("rt: AccelTime and DecelTime shape the first and the last interval only (DECISIONS 5.3)") {
     // Ticks 0 10 20 30, AccelTime 4, DecelTime 10.
-    const std::array<std::uint32_t, 4> t{0, 10, 20, 30};
+    const std::array<std::uint32_t, 4> t_items{0, 10, 20, 30};
+    const rt::Ticks t = rt::Ticks::plain(t_items);
     // First interval, 10 ticks, accelerating for 4: peak speed v = 10 / (10 - 2) = 1.25;
     // at u = 2 (accelerating): v u^2 / (2 * 4) = 1.25 * 4 / 8 = 0.625;
     // at u = 6 (cruising): v (u - 2) = 1.25 * 4 = 5.
@@ -129,4 +137,27 @@ TEST_CASE("rt: AccelTime and DecelTime shape the first and the last interval onl
     // phase applies it within the cycle (the old whole-cycle profile gave 30 / 23 * 13 = 16.96 at 15).
     CHECK(rt::phase(15, t, 30, 0, false, 4, 10).position == Approx(15));
     CHECK(rt::phase(2, t, 30, 0, false, 4, 10).position == Approx(0.625));
+}
+
+TEST_CASE("rt: packed ticks read and search as plain ones (schema: Packed ticks)") {
+    // 0 2 8 12 from base 100 in 4 bits: 100 102 108 112; records 0, 2, 8, 12.
+    const std::array<std::uint8_t, 2> packed{0x20, 0xc8};
+    const rt::Ticks t = rt::Ticks::packed(packed.data(), 4, 100, 4);
+    REQUIRE(t.size() == 4);
+    CHECK(t[0] == 100);
+    CHECK(t[1] == 102);
+    CHECK(t[2] == 108);
+    CHECK(t.back() == 112);
+    CHECK(t.lower_bound(1, 105) == 2);
+    CHECK(t.lower_bound(1, 102) == 1);
+    CHECK(t.lower_bound(0, 200) == 4);
+    const std::array<std::uint32_t, 4> plain_items{100, 102, 108, 112};
+    const rt::Ticks plain = rt::Ticks::plain(plain_items);
+    for (const double r : {99.0, 100.0, 101.0, 105.5, 112.0, 130.0}) {
+        const rt::TimelinePos a = rt::locate(t, r), b = rt::locate(plain, r);
+        CHECK(a.before == b.before);
+        CHECK(a.k == b.k);
+        CHECK(a.f == b.f);
+    }
+    CHECK(rt::time_of(t, 1.5) == rt::time_of(plain, 1.5));
 }

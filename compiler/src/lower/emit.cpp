@@ -9,8 +9,9 @@
 // (ForceDefaults(false)) and neither are empty vectors or empty strings;
 // padding is zeroed by the builder. The integrity trailer
 // (runtime-min/include/hsfanim/rt/integrity.h) is appended last. The format
-// minor is the lowest that the file's features need: 1.0 without quantized
-// keys (so exact output is byte for byte what it was before 1.1), 1.1 with.
+// minor is the lowest that the file's features need: 1.0 when every key is a
+// float or a string (byte for byte what a 1.0 writer makes), 1.1 with
+// quantized keys, 1.2 with decimal keys or packed ticks.
 #include <string>
 #include <vector>
 
@@ -53,7 +54,7 @@ public:
                           [&](const PlanInterpolator& i) { return interpolator(i, sizes); });
         });
         // Key vectors were counted apart while the interpolators were written.
-        sizes.interpolators += interpolator_bytes - sizes.keys_exact - sizes.keys_quantized;
+        sizes.interpolators += interpolator_bytes - sizes.keys_exact - sizes.keys_decimal - sizes.keys_quantized;
         const auto animations = section(sizes.animations, [&] {
             return tables(plan.animations, [&](const PlanAnimation& a) { return animation(a); });
         });
@@ -134,20 +135,29 @@ private:
     }
 
     fbs::Offset<fb::Timeline> timeline(const PlanTimeline& t) {
-        // `ticks` is required: written even if empty (plans never have an empty one).
-        const auto ticks = fbb_.CreateVector(t.ticks);
+        // `ticks` is required: written even if empty (it is when packed).
+        const auto ticks = fbb_.CreateVector(t.packed() ? std::vector<std::uint32_t>{} : t.ticks);
         const auto modifiers = structs(t.mods.modifiers);
         const auto tcb = structs(t.mods.tcb);
-        return fb::CreateTimeline(fbb_, ticks, modifiers, tcb);
+        const auto tick_keys = scalars(t.tick_keys);
+        const auto count = t.packed() ? static_cast<std::uint32_t>(t.ticks.size()) : 0U;
+        return fb::CreateTimeline(fbb_, ticks, modifiers, tcb, count, t.tick_base, t.tick_bits, tick_keys);
     }
 
     fbs::Offset<fb::Interpolator> interpolator(const PlanInterpolator& i, SectionSizes& sizes) {
         const auto name = str(i.name);
-        // Either the exact floats or the quantized keys (plan.h).
-        const bool quantized = i.quant_bits != 0;
+        // The quantized keys, else the decimal keys, else the floats (plan.h).
+        const bool quantized = i.quantized();
+        const bool decimal = i.decimal();
         std::size_t before = fbb_.GetSize();
-        const auto values = quantized ? 0 : scalars(i.values);
+        const auto values = quantized || decimal ? 0 : scalars(i.values);
         sizes.keys_exact += fbb_.GetSize() - before;
+        before = fbb_.GetSize();
+        const auto dec_base = decimal ? scalars(i.dec_base) : 0;
+        const auto dec_bits = decimal ? scalars(i.dec_bits) : 0;
+        const auto dec_keys = decimal ? scalars(i.dec_keys) : 0;
+        // dec_digits is a table field: counted with the rest of the table.
+        sizes.keys_decimal += fbb_.GetSize() - before;
         before = fbb_.GetSize();
         const auto quant_min = quantized ? scalars(i.quant_min) : 0;
         const auto quant_step = quantized ? scalars(i.quant_step) : 0;
@@ -169,7 +179,8 @@ private:
                                       modifiers, tcb, spins, i.axis ? &*i.axis : nullptr, i.follow_path,
                                       i.direction ? &*i.direction : nullptr, i.color_component, geom_types,
                                       i.trail_type, trail_color, i.trail_weight, trail_style, i.use_findex,
-                                      i.quant_bits, quant_min, quant_step, quant_keys);
+                                      i.quant_bits, quant_min, quant_step, quant_keys,
+                                      decimal ? i.dec_digits : std::uint8_t{0}, dec_base, dec_bits, dec_keys);
     }
 
     fbs::Offset<fb::Animation> animation(const PlanAnimation& a) {

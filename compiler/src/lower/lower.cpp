@@ -1,5 +1,8 @@
 #include "hsfanim/lower/lower.h"
 
+#include <algorithm>
+
+#include "packing.h"
 #include "plan.h"
 #include "quantize.h"
 #include "refusal.h"
@@ -36,6 +39,23 @@ void keep_exact_if_smaller(Plan& plan, std::vector<std::uint8_t>& out, SectionSi
     for (std::size_t i = 0; i < bits.size(); ++i) plan.interpolators[i].quant_bits = bits[i];
 }
 
+// Packing saves key and tick bytes but widens the Interpolator and Timeline
+// vtables (one more of each shape, each up to 60 bytes, written once per
+// file). Where it saves little the file is emitted without it too, and the
+// smaller kept; where it saves more than every vtable could cost, not.
+void keep_unpacked_if_smaller(Plan& plan, std::vector<std::uint8_t>& out, SectionSizes& sizes) {
+    constexpr std::size_t most_vtables_cost = 1024;
+    if (packing_saving(plan) > most_vtables_cost) return;
+    Plan unpacked = plan;
+    unpack(unpacked);
+    SectionSizes unpacked_sizes;
+    std::vector<std::uint8_t> plain = emit(unpacked, &unpacked_sizes);
+    if (plain.size() > out.size()) return;
+    plan = std::move(unpacked);
+    out = std::move(plain);
+    sizes = unpacked_sizes;
+}
+
 }  // namespace
 
 std::optional<std::vector<std::uint8_t>> lower(const model::Document& doc, const check::Resolved& resolved,
@@ -44,14 +64,18 @@ std::optional<std::vector<std::uint8_t>> lower(const model::Document& doc, const
     Refusal refusal(doc, sink);
     Plan plan = make_plan(doc, resolved, refusal);
     if (refusal.refused()) return std::nullopt;
+    encode_decimal(plan);
+    pack_ticks(plan);
     std::vector<TrackReport> tracks;
     if (options.quantize.enabled) quantize(plan, options.quantize, tracks);
     SectionSizes sizes;
     std::vector<std::uint8_t> out = emit(plan, &sizes);
     if (options.quantize.enabled && !options.quantize.even_if_larger &&
-        format_minor_of(plan) != format_minor) {
+        std::any_of(plan.interpolators.begin(), plan.interpolators.end(),
+                    [](const PlanInterpolator& i) { return i.quantized(); })) {
         keep_exact_if_smaller(plan, out, sizes, tracks);
     }
+    keep_unpacked_if_smaller(plan, out, sizes);
     if (report != nullptr) {
         report->format_minor = format_minor_of(plan);
         report->sections = sizes;

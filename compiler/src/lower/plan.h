@@ -47,6 +47,13 @@ struct PlanModifiers {
 struct PlanTimeline {
     std::vector<std::uint32_t> ticks;
     PlanModifiers mods;  // spins always empty
+    // Packed ticks (packing.cpp): tick_keys empty, `ticks` are written;
+    // otherwise tick_base .. tick_keys are, and `ticks` stay as the reference.
+    std::uint32_t tick_base = 0;
+    std::uint8_t tick_bits = 0;
+    std::vector<std::uint8_t> tick_keys;
+
+    [[nodiscard]] bool packed() const { return !tick_keys.empty(); }
 };
 
 struct PlanInterpolator {
@@ -73,6 +80,16 @@ struct PlanInterpolator {
     std::uint8_t quant_bits = 0;
     std::vector<float> quant_min, quant_step;
     std::vector<std::uint8_t> quant_keys;
+    // Decimal keys (decimal.cpp), the exact default: dec_base empty, the keys
+    // are `values`; otherwise, unless quantized, they are dec_*, and `values`
+    // (kept for quantization and as the reference) is not written.
+    std::uint8_t dec_digits = 0;
+    std::vector<std::int32_t> dec_base;
+    std::vector<std::uint8_t> dec_bits;
+    std::vector<std::uint8_t> dec_keys;
+
+    [[nodiscard]] bool quantized() const { return quant_bits != 0; }
+    [[nodiscard]] bool decimal() const { return quant_bits == 0 && !dec_base.empty(); }
 };
 
 struct PlanAnimation {
@@ -144,10 +161,15 @@ struct Plan {
 
 /// The format minor a plan needs: the lowest whose features it uses.
 [[nodiscard]] inline std::uint16_t format_minor_of(const Plan& plan) {
-    for (const PlanInterpolator& i : plan.interpolators) {
-        if (i.quant_bits != 0) return format_minor_quantized;
+    std::uint16_t minor = format_minor;
+    for (const PlanTimeline& t : plan.timelines) {
+        if (t.packed()) return format_minor_decimal;
     }
-    return format_minor;
+    for (const PlanInterpolator& i : plan.interpolators) {
+        if (i.decimal()) return format_minor_decimal;
+        if (i.quantized()) minor = format_minor_quantized;
+    }
+    return minor;
 }
 
 /// Serialises a plan into a finished "HSFA" FlatBuffer followed by its

@@ -9,7 +9,8 @@
 //      (rt::KeyReader over the stream being built, so what is measured is
 //      what plays), and a candidate is abandoned at its first key beyond the
 //      limit, which makes ruling out too few bits cheap;
-//   4. the winner is kept only if it is smaller than the exact floats, in
+//   4. the winner is kept only if it is smaller than the exact keys (decimal
+//      keys where the track has them, else floats: decimal.h), in
 //      the bytes the builder writes for either (vectors with their length
 //      prefixes and table offsets, the extra vtable slots), unless the
 //      options say otherwise. (Vtables are shared, so what one more of them
@@ -35,6 +36,8 @@
 #include <optional>
 #include <string>
 
+#include "bit_stream.h"
+#include "packing.h"
 #include "hsfanim/rt/keys.h"
 
 namespace hsfanim::lower {
@@ -56,19 +59,6 @@ std::uint32_t stride_of(Kind k) {
     if (k == Kind::AxisRot) return 1;
     if (k == Kind::QuatRot) return 4;
     return 3;
-}
-
-// Writes the low `n` bits of `v` at bit `pos` of `out` (schema bit order);
-// the bits must still be 0.
-void put_bits(std::vector<std::uint8_t>& out, std::uint64_t pos, std::uint32_t v, unsigned n) {
-    for (unsigned done = 0; done < n;) {
-        const unsigned offset = static_cast<unsigned>(pos & 7U);
-        const unsigned take = std::min(8 - offset, n - done);
-        const std::uint32_t chunk = (v >> done) & ((1U << take) - 1U);
-        out[static_cast<std::size_t>(pos >> 3)] |= static_cast<std::uint8_t>(chunk << offset);
-        pos += take;
-        done += take;
-    }
 }
 
 struct Track {
@@ -246,10 +236,8 @@ std::size_t round4(std::size_t n) {
     return (n + 3) & ~std::size_t{3};
 }
 
-// What the builder writes for a track's keys, table slots included.
-std::size_t exact_written(const Track& t) {
-    return 4 + 4 + std::size_t{4} * t.keys * t.stride;
-}
+// What the builder writes for a track's quantized keys, table slots included
+// (packing.h gives the same for its exact keys).
 std::size_t quantized_written(const Track& t, const Encoding& e) {
     std::size_t n = 4 + 4 + 4 + round4(e.packed.size()) +
                     4 * 2;  // quant_bits, the keys' offset and vector, 4 vtable slots
@@ -300,7 +288,8 @@ void quantize(Plan& plan, const QuantizeOptions& options, std::vector<TrackRepor
         r.animation = names[i];
         r.kind = fb::EnumNameInterpolatorKind(ip.kind);
         r.keys = ip.key_count;
-        r.exact_bytes = std::size_t{4} * t.keys * t.stride;
+        r.exact_bytes = ip.decimal() ? ip.dec_keys.size() + 4 * ip.dec_base.size() + ip.dec_bits.size()
+                                     : std::size_t{4} * t.keys * t.stride;
         r.bytes = r.exact_bytes;
         if (follows_path(ip) || spins(ip)) {
             r.outcome = follows_path(ip) ? TrackReport::Outcome::follows_path : TrackReport::Outcome::spins;
@@ -324,7 +313,7 @@ void quantize(Plan& plan, const QuantizeOptions& options, std::vector<TrackRepor
         if (!best) {
             r.outcome =
                 representable ? TrackReport::Outcome::over_error : TrackReport::Outcome::unrepresentable;
-        } else if (!options.even_if_larger && quantized_written(t, *best) >= exact_written(t)) {
+        } else if (!options.even_if_larger && quantized_written(t, *best) >= exact_keys_written(ip)) {
             r.outcome = TrackReport::Outcome::not_smaller;
         } else {
             r.outcome = TrackReport::Outcome::quantized;

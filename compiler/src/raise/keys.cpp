@@ -22,6 +22,7 @@
 
 #include "hsfanim/check/interpolator_traits.h"
 #include "hsfanim/rt/keys.h"
+#include "hsfanim/rt/ticks.h"
 #include "modifiers.h"
 #include "numbers.h"
 #include "text.h"
@@ -272,7 +273,8 @@ private:
 
 bool write_timeline(const fb::Document& doc, std::size_t index, XmlWriter& out, Why& why) {
     const fb::Timeline& t = *at(doc.timelines(), index);
-    const std::size_t n = t.ticks()->size();
+    const rt::Ticks ticks(t);
+    const std::size_t n = ticks.size();
     std::vector<ItemModifiers> items;
     if (!read_modifiers(t.modifiers(), t.tcb(), nullptr, n, check::kTimelineModifiers,
                         "timeline " + std::to_string(index), items, why)) {
@@ -283,7 +285,7 @@ bool write_timeline(const fb::Document& doc, std::size_t index, XmlWriter& out, 
     if (!words.shared.empty()) out.attribute("Modifiers", words.shared);
     out.begin_items();
     for (std::size_t i = 0; i < n; ++i) {
-        out.item(item_text(words.own[i], integer_text(at(t.ticks(), i)), true));
+        out.item(item_text(words.own[i], integer_text(ticks[i]), true));
     }
     out.end_items();
     return true;

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hsfanim/rt/ticks.h"
 #include "vectors.h"
 
 namespace hsfanim::raise {
@@ -26,7 +27,13 @@ void append_bytes(std::string& key, const V* v, std::size_t item_size) {
 
 std::string timeline_key(const fb::Timeline& t) {
     std::string key;
-    append_bytes(key, t.ticks(), sizeof(std::uint32_t));
+    const rt::Ticks ticks(t);  // as they read, packed or not
+    const std::size_t n = ticks.size();
+    key.append(reinterpret_cast<const char*>(&n), sizeof n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t tick = ticks[k];
+        key.append(reinterpret_cast<const char*>(&tick), sizeof tick);
+    }
     append_bytes(key, t.modifiers(), sizeof(fb::Modifier));
     append_bytes(key, t.tcb(), sizeof(fb::Tcb));
     return key;

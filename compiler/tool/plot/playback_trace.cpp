@@ -15,10 +15,9 @@ constexpr double eps = 1e-9;
 
 const fb::Animation& anim(const rt::Program& p, std::uint32_t a) { return *p.document().animations()->Get(a); }
 
-std::span<const std::uint32_t> timeline_ticks(const rt::Program& p, const fb::Animation& a) {
+rt::Ticks timeline_ticks(const rt::Program& p, const fb::Animation& a) {
     if (a.timeline() < 0) return {};
-    const auto* t = p.document().timelines()->Get(static_cast<flatbuffers::uoffset_t>(a.timeline()))->ticks();
-    return {t->data(), t->size()};
+    return rt::Ticks(*p.document().timelines()->Get(static_cast<flatbuffers::uoffset_t>(a.timeline())));
 }
 
 // The passes an animation plays (each `length` ticks; a ping-pong cycle is two),

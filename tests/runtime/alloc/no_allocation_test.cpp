@@ -95,7 +95,7 @@ TEST_CASE("rt: no allocation playing quantized keys") {
     hsfanim::rt::Error e;
     auto program = hsfanim::rt::Program::open(bytes->data(), bytes->size(), &e);
     REQUIRE_MESSAGE(program.has_value(), e.message);
-    CHECK(program->minor_version() == hsfanim::lower::format_minor_quantized);
+    CHECK(program->minor_version() >= hsfanim::lower::format_minor_quantized);
     auto player = hsfanim::rt::Player::create(*program);
     REQUIRE(player.has_value());
     CHECK(play_counting(*player) == 0);

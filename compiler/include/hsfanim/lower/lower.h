@@ -51,8 +51,9 @@ namespace hsfanim::lower {
 /// The format version lowering writes (schema: Document.format_version): the
 /// lowest minor whose features the file uses.
 inline constexpr std::uint16_t format_major = 1;
-inline constexpr std::uint16_t format_minor = 0;            // no quantized track
+inline constexpr std::uint16_t format_minor = 0;            // keys are floats or strings
 inline constexpr std::uint16_t format_minor_quantized = 1;  // 1.1: some track is quantized
+inline constexpr std::uint16_t format_minor_decimal = 2;    // 1.2: decimal keys or packed ticks
 
 /// Lossy quantization of keys (`hsfanim compile --quantize`; the encoding is
 /// schema/hsfanim.fbs's "Quantized keys"). Eligible tracks: Pos, Trail,
@@ -85,7 +86,7 @@ struct QuantizeOptions {
     /// accurate on it as `bits` bits (a constant track needs 1).
     std::optional<double> max_error;
     /// Quantize a track even when its quantized keys would not be smaller
-    /// than its exact floats (for tests; the command never sets it).
+    /// than its exact keys (for tests; the command never sets it).
     bool even_if_larger = false;
 };
 
@@ -102,6 +103,7 @@ struct SectionSizes {
     std::size_t targets = 0;
     std::size_t timelines = 0;
     std::size_t keys_exact = 0;      // Interpolator.values
+    std::size_t keys_decimal = 0;    // Interpolator.dec_digits, dec_base, dec_bits, dec_keys
     std::size_t keys_quantized = 0;  // Interpolator.quant_min, quant_step, quant_keys
     std::size_t interpolators = 0;   // everything else of the interpolators
     std::size_t animations = 0;
@@ -109,7 +111,7 @@ struct SectionSizes {
     std::size_t trailer = 0;  // the integrity trailer
 
     [[nodiscard]] std::size_t total() const {
-        return header + strings + targets + timelines + keys_exact + keys_quantized + interpolators +
+        return header + strings + targets + timelines + keys_exact + keys_decimal + keys_quantized + interpolators +
                animations + sensors + trailer;
     }
 };
@@ -119,7 +121,7 @@ struct TrackReport {
     enum class Outcome : std::uint8_t {
         quantized,
         over_error,       // exact: even the most bits allowed exceed max_error
-        not_smaller,      // exact: quantized keys would not be smaller than floats
+        not_smaller,      // exact: quantized keys would not be smaller than the exact ones
         unrepresentable,  // exact: the range does not fit a float step
         follows_path,     // exact: a Pos track that orients its target along its path
         spins,            // exact: a QuatRot track with [es N] keys
@@ -131,7 +133,7 @@ struct TrackReport {
     Outcome outcome = Outcome::quantized;
     unsigned bits = 0;            // bits per stored component; 0 when kept exact
     double max_error = 0;         // the largest error of any key, decoded (0 when exact)
-    std::size_t exact_bytes = 0;  // the key data as floats
+    std::size_t exact_bytes = 0;  // the key data stored exactly (decimal keys, else floats)
     std::size_t bytes = 0;        // the key data as written (== exact_bytes when exact)
 };
 

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <span>
 
+#include "hsfanim/rt/ticks.h"
+
 namespace hsfanim::rt {
 
 /// A timeline position: the interval k (ticks t_k .. t_{k+1}) and the
@@ -23,12 +25,12 @@ struct TimelinePos {
 /// Where relative tick `r` lies on `ticks` (non-empty, strictly increasing).
 /// `hint` is the interval of the previous call (forward playback then costs
 /// O(1)); any value is allowed, a wrong hint costs one binary search.
-[[nodiscard]] TimelinePos locate(std::span<const std::uint32_t> ticks, double r, std::uint32_t hint = 0);
+[[nodiscard]] TimelinePos locate(const Ticks& ticks, double r, std::uint32_t hint = 0);
 
 /// The tick of a continuous timeline position x (the inverse of locate):
 /// within [0, n - 1] the linear interpolation of the neighbouring ticks,
 /// beyond it the last interval extended (one tick for a single-tick timeline).
-[[nodiscard]] double time_of(std::span<const std::uint32_t> ticks, double x);
+[[nodiscard]] double time_of(const Ticks& ticks, double x);
 
 /// A key segment: keys k and k + 1, parameter s in [0, 1]. `last` means
 /// the position is at or past the last key (its value applies).
@@ -57,7 +59,7 @@ struct Phase {
 /// [t_n-2, end] decelerating for min(decel, end - t_n-2) ticks; each interval
 /// keeps its duration, the others are untouched. With two ticks (or one)
 /// the one interval [t_0, end] takes both.
-[[nodiscard]] double ease_ends(double x, std::span<const std::uint32_t> ticks, double end, double accel, double decel);
+[[nodiscard]] double ease_ends(double x, const Ticks& ticks, double end, double accel, double decel);
 
 /// The phase of relative tick r (ticks since the animation's start, its
 /// Delay excluded) of an animation on timeline `ticks` whose last key is at
@@ -72,7 +74,7 @@ struct Phase {
 ///     after a ping-pong);
 ///   - within a cycle, AccelTime/DecelTime remap the tick by ease_ends.
 /// L = 0 never loops: it is finished at r >= t_0.
-[[nodiscard]] Phase phase(double r, std::span<const std::uint32_t> ticks, double end, std::uint32_t loop, bool rloop,
+[[nodiscard]] Phase phase(double r, const Ticks& ticks, double end, std::uint32_t loop, bool rloop,
                           double accel, double decel);
 
 }  // namespace hsfanim::rt

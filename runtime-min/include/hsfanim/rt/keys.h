@@ -1,5 +1,6 @@
-// runtime-min: the values of keys, exact or quantized (schema/hsfanim.fbs,
-// "Quantized keys" and invariants Q1-Q4).
+// runtime-min: the values of keys, as floats, decimal or quantized
+// (schema/hsfanim.fbs, "Decimal keys", "Quantized keys" and invariants
+// P1-P3, Q1-Q4).
 //
 // Contract:
 //   - KeyReader::read is the one decoder of key values: the player reads
@@ -36,6 +37,10 @@ inline constexpr std::uint32_t max_key_floats = 16;
 /// (min, step) decodes to float(min + step * q), computed in double.
 [[nodiscard]] float dequantize(float min, float step, std::uint32_t q);
 
+/// A decimal component: integer `q` of a component stored as (base, digits)
+/// decodes to float(double(base + q) / 10^digits).
+[[nodiscard]] float decimal_value(std::int32_t base, unsigned digits, std::uint32_t q);
+
 /// A smallest-three component: integer `q` (1 .. 2^bits - 1) of `bits`
 /// (2..15) bits decodes to (q - 2^(bits-1)) / (2^(bits-1) - 1) / sqrt(2).
 [[nodiscard]] double dequantize_small(std::uint32_t q, unsigned bits);
@@ -56,10 +61,17 @@ public:
                                              std::uint32_t stride, unsigned bits);
     /// Smallest-three quaternions of `bits` bits per component.
     [[nodiscard]] static KeyReader quaternions(const std::uint8_t* packed, unsigned bits);
+    /// Decimal keys: the packed records (may be null when every width is 0),
+    /// the per-component base integers and widths (stride each), and the
+    /// number of decimals.
+    [[nodiscard]] static KeyReader decimal(const std::uint8_t* packed, const std::int32_t* base,
+                                           const std::uint8_t* widths, std::uint32_t stride, unsigned digits);
 
     [[nodiscard]] std::uint32_t stride() const { return stride_; }
-    /// 0 for exact floats, else the bits per stored component.
+    /// 0 for floats and decimal keys, else the bits per quantized component.
     [[nodiscard]] unsigned bits() const { return bits_; }
+    /// Whether the keys are decimal (exact, packed).
+    [[nodiscard]] bool is_decimal() const { return base_ != nullptr; }
 
     /// Writes key `key` into out[0 .. stride()). Precondition: key < the
     /// interpolator's key_count.
@@ -70,6 +82,10 @@ private:
     const std::uint8_t* packed_ = nullptr;
     const float* min_ = nullptr;
     const float* step_ = nullptr;
+    const std::int32_t* base_ = nullptr;
+    const std::uint8_t* widths_ = nullptr;
+    std::uint32_t record_bits_ = 0;  // decimal: sum of widths_
+    unsigned digits_ = 0;
     std::uint32_t stride_ = 0;
     unsigned bits_ = 0;
     bool quaternion_ = false;

@@ -33,7 +33,7 @@ namespace hsfanim::rt {
 
 /// The format version this runtime plays (major) and was written against (minor).
 inline constexpr std::uint16_t known_major = 1;
-inline constexpr std::uint16_t known_minor = 1;  // 1.1: quantized keys (keys.h)
+inline constexpr std::uint16_t known_minor = 2;  // 1.1: quantized keys; 1.2: decimal keys, packed ticks (keys.h, ticks.h)
 
 enum class ErrorCode : std::uint8_t {
     ok = 0,

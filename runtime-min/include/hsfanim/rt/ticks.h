@@ -1,0 +1,54 @@
+// runtime-min: the ticks of a timeline, stored plain or packed
+// (schema/hsfanim.fbs: "Packed ticks", invariants T1-T3).
+//
+// Contract:
+//   - Ticks is the one reader of a timeline's ticks: the player, the tools
+//     and the verifier read them through it, whichever way they are stored.
+//   - Reading a tick is O(1), allocates nothing, throws nothing; a Ticks is
+//     two pointers and three integers, cheap to copy.
+//   - A Ticks made from a timeline of an opened Program (or from parts that
+//     satisfy T1-T3) reads every index below size(); it points into the
+//     buffer, which must outlive it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+namespace hsfanim::fb {
+struct Timeline;
+}
+
+namespace hsfanim::rt {
+
+class Ticks {
+public:
+    Ticks() = default;
+    /// The ticks of `timeline`, which satisfies T3 (packed or plain).
+    explicit Ticks(const fb::Timeline& timeline);
+
+    /// Plain ticks (a view, for tests and hosts that build timelines).
+    [[nodiscard]] static Ticks plain(std::span<const std::uint32_t> ticks);
+    /// Packed ticks: tick j is base + the `bits` (1..32) bits at j * bits.
+    [[nodiscard]] static Ticks packed(const std::uint8_t* keys, std::uint32_t count, std::uint32_t base,
+                                      unsigned bits);
+
+    [[nodiscard]] std::size_t size() const { return count_; }
+    [[nodiscard]] bool empty() const { return count_ == 0; }
+    /// Tick j. Precondition: j < size().
+    [[nodiscard]] std::uint32_t operator[](std::size_t j) const;
+    /// The smallest j in [first, size()) with tick j >= r, or size(): a
+    /// binary search, O(log size()).
+    [[nodiscard]] std::size_t lower_bound(std::size_t first, double r) const;
+    [[nodiscard]] std::uint32_t front() const { return (*this)[0]; }
+    [[nodiscard]] std::uint32_t back() const { return (*this)[count_ - 1]; }
+
+private:
+    const std::uint32_t* plain_ = nullptr;
+    const std::uint8_t* packed_ = nullptr;
+    std::uint32_t count_ = 0;
+    std::uint32_t base_ = 0;
+    unsigned bits_ = 0;
+};
+
+}  // namespace hsfanim::rt
