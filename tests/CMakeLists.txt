@@ -29,6 +29,7 @@ add_custom_target(update-goldens
 add_subdirectory(cli)
 add_subdirectory(man)
 add_subdirectory(runtime)
+add_subdirectory(readme)
 add_subdirectory(fuzz)
 add_subdirectory(hostile)
 add_subdirectory(package)

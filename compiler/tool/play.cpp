@@ -29,6 +29,7 @@
 
 #include "commands.h"
 #include "front_end.h"
+#include "input_events.h"
 #include "read_bytes.h"
 #include "hsfanim/check/check.h"
 #include "hsfanim/check/resolve.h"
@@ -148,11 +149,6 @@ const char* component_name(std::uint8_t c) {
     return "?";
 }
 
-std::string path_of(const rt::Program& p, std::uint32_t t) {
-    std::array<char, 1024> buf{};
-    p.target_path(t, buf.data(), buf.size());
-    return buf.data();
-}
 
 json target_json(const rt::Program& p, const rt::Player& pl, std::uint32_t t) {
     const rt::TargetState& s = pl.target(t);
@@ -194,57 +190,6 @@ json target_json(const rt::Program& p, const rt::Player& pl, std::uint32_t t) {
     }
     if (!trails.empty()) o["trails"] = trails;
     return o;
-}
-
-struct Event {
-    double tick = 0;
-    rt::InputEvent event = rt::InputEvent::click;
-    std::uint32_t target = 0;
-};
-
-std::optional<std::string> read_events(const std::string& file, const rt::Program& p, std::vector<Event>& out) {
-    std::ifstream in(file);
-    if (!in) return "cannot read '" + file + "': " + std::strerror(errno);
-    const json j = json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.is_array()) return "'" + file + "' is not a JSON list of events";
-    for (const json& e : j) {
-        if (!e.is_object() || !e.contains("tick") || !e["tick"].is_number() || e["tick"].get<double>() < 0 ||
-            !e.contains("event") || !e["event"].is_string() || !e.contains("target") || !e["target"].is_string()) {
-            return "'" + file + "': each event needs \"tick\" (>= 0), \"event\" and \"target\"";
-        }
-        Event ev;
-        ev.tick = e["tick"].get<double>();
-        const std::string name = e["event"].get<std::string>();
-        if (name == "ONLCLICK" || name == "ONCLICK") {
-            ev.event = rt::InputEvent::click;
-        } else if (name == "ONMOUSEENTER") {
-            ev.event = rt::InputEvent::mouse_enter;
-        } else if (name == "ONMOUSELEAVE") {
-            ev.event = rt::InputEvent::mouse_leave;
-        } else {
-            return "'" + file + "': unknown event '" + name + "' (ONLCLICK, ONMOUSEENTER, ONMOUSELEAVE)";
-        }
-        const std::string target = e["target"].get<std::string>();
-        std::uint32_t t = 0;
-        for (; t < p.target_count(); ++t) {
-            const fb::Target* ft = p.document().targets()->Get(t);
-            if (path_of(p, t) == target || (ft->name() != nullptr && "TOB:" + ft->name()->str() == target)) break;
-        }
-        if (t == p.target_count()) return "'" + file + "': no target '" + target + "'";
-        ev.target = t;
-        out.push_back(ev);
-    }
-    std::stable_sort(out.begin(), out.end(), [](const Event& a, const Event& b) { return a.tick < b.tick; });
-    return std::nullopt;
-}
-
-std::optional<double> parse_tick(const std::string& s) {
-    double v = 0;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v) || v < 0 || v > 2147483647.0) {
-        return std::nullopt;
-    }
-    return v;
 }
 
 // The tick after which nothing changes by itself: the end of the longest finite animation.
@@ -327,7 +272,7 @@ int run_play(int argc, char** argv) {
         std::cerr << diag::printable(file) << ": " << error.message << " [" << rt::to_string(error.code) << "]\n";
         return exit_input;
     }
-    std::vector<Event> events;
+    std::vector<InputEventAt> events;
     if (auto e = o.value("events")) {
         if (auto bad = read_events(*e, *program, events)) {
             std::cerr << "hsfanim play: " << *bad << '\n';
@@ -353,7 +298,7 @@ int run_play(int argc, char** argv) {
     std::ostringstream out;
     for (const double t : ticks) {
         while (next_event < events.size() && events[next_event].tick <= t) {
-            const Event& ev = events[next_event++];
+            const InputEventAt& ev = events[next_event++];
             player->advance_ticks(ev.tick - player->tick());
             player->post(ev.event, ev.target);
         }
@@ -365,7 +310,7 @@ int run_play(int argc, char** argv) {
         Members targets, anims;
         targets.reserve(program->target_count());
         for (std::uint32_t i = 0; i < program->target_count(); ++i) {
-            targets.emplace_back(path_of(*program, i), target_json(*program, *player, i));
+            targets.emplace_back(target_path(*program, i), target_json(*program, *player, i));
         }
         anims.reserve(program->animation_count());
         for (std::uint32_t i = 0; i < program->animation_count(); ++i) {
@@ -382,7 +327,7 @@ int run_play(int argc, char** argv) {
         }
         json actions = json::array();
         for (const rt::HostAction& h : player->actions()) {
-            json aj{{"type", h.type_name}, {"target", h.target != rt::none ? path_of(*program, h.target) : h.target_text},
+            json aj{{"type", h.type_name}, {"target", h.target != rt::none ? target_path(*program, h.target) : h.target_text},
                     {"value", h.value}, {"tick", num(h.tick)}};
             actions.push_back(aj);
         }

@@ -24,7 +24,8 @@ expect() {
         fi
     done
 }
-expect "hsfanim " lint compile dump play explain
+expect "hsfanim " lint compile dump decompile play plot migrate explain
+expect "hsfanim plot --" --target --animation --events --from --to
 expect "hsfanim co" compile
 expect "hsfanim lint --" --format --max-issues --Werror --hoops
 expect "hsfanim compile --ch" --check

@@ -23,6 +23,22 @@ foreach(f bin/hsfanim lib/libhsfanim_rt.a include/hsfanim/rt/player.h include/hs
   endif()
 endforeach()
 
+# The manual reads from the prefix as `man` finds it there (MANPATH), with
+# the DIAGNOSTICS section generated from the catalogue.
+find_program(MAN man)
+if(MAN)
+  run(${CMAKE_COMMAND} -E env MANPATH=${prefix}/share/man MANWIDTH=80 ${MAN} -P cat hsfanim-lint)
+  if(NOT out MATCHES "hsfanim-lint +- " OR NOT out MATCHES "DIAGNOSTICS" OR NOT out MATCHES "TICK_NOT_INCREASING")
+    message(FATAL_ERROR "man hsfanim-lint does not show the installed page:\n${out}")
+  endif()
+  run(${CMAKE_COMMAND} -E env MANPATH=${prefix}/share/man ${MAN} -P cat 5 hsfanim-format)
+  if(NOT out MATCHES "hsfanim-format +- ")
+    message(FATAL_ERROR "man 5 hsfanim-format does not show the installed page:\n${out}")
+  endif()
+else()
+  message(WARNING "man is not installed: the installed pages were not read")
+endif()
+
 # The consumer's sources are copied, so that the test can edit its XML.
 file(COPY ${SOURCE}/ DESTINATION ${WORK}/src)
 set(build ${WORK}/build)
