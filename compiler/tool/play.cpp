@@ -150,6 +150,22 @@ const char* component_name(std::uint8_t c) {
 }
 
 
+// The scene camera that camera targets (reference 6.11) drive.
+json camera_json(const rt::CameraState& c) {
+    return json{{"position", vec(c.position)},
+                {"target", vec(c.target)},
+                {"up", vec(c.up)},
+                {"field", json::array({num(c.field[0]), num(c.field[1])})}};
+}
+
+// Whether any target is a camera role: only then is the camera printed.
+bool has_camera_target(const rt::Program& p) {
+    for (std::uint32_t t = 0; t < p.target_count(); ++t) {
+        if (p.document().targets()->Get(t)->camera() != fb::CameraRole::None) return true;
+    }
+    return false;
+}
+
 json target_json(const rt::Program& p, const rt::Player& pl, std::uint32_t t) {
     const rt::TargetState& s = pl.target(t);
     json o;
@@ -281,6 +297,7 @@ int run_play(int argc, char** argv) {
     }
     auto player = rt::Player::create(*program);
     if (!player) return exit_internal;
+    const bool has_camera = has_camera_target(*program);
 
     std::vector<double> ticks = at;
     if (at.empty() || from || to) {
@@ -339,6 +356,10 @@ int run_play(int argc, char** argv) {
             write(out, seconds);
             out << ", \"targets\": ";
             write(out, targets);
+            if (has_camera) {
+                out << ", \"camera\": ";
+                write(out, camera_json(player->camera()));
+            }
             out << ", \"animations\": ";
             write(out, anims);
             out << ", \"actions\": ";
@@ -349,6 +370,11 @@ int run_play(int argc, char** argv) {
             for (const auto& [path, s] : targets) {
                 out << "  " << path << "  t=" << s["translation"].dump() << " r=" << s["rotation"].dump()
                     << " s=" << s["scale"].dump() << (s["visible"].get<bool>() ? "" : " hidden") << '\n';
+            }
+            if (has_camera) {
+                const json c = camera_json(player->camera());
+                out << "  camera  position=" << c["position"].dump() << " target=" << c["target"].dump()
+                    << " up=" << c["up"].dump() << " field=" << c["field"].dump() << '\n';
             }
             for (const auto& [name, a] : anims) {
                 out << "  ANIM:" << name << "  position " << a["position"].dump()
