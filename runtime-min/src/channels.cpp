@@ -230,17 +230,28 @@ std::uint32_t string_key(const Channel& c, std::uint32_t key, std::uint32_t fiel
     return c.ip->strings()->Get(key * stride + field);
 }
 
+float clamp_key(float v) { return std::clamp(v, -max_key_value, max_key_value); }
+
 void capture(Player::State& s, Channel& c) {
     if (c.captured || c.mods == nullptr || !has(c.mods[0], KeyFlags::Hold)) return;
     c.captured = true;
     const TargetState* t = c.target == none ? nullptr : &s.targets[c.target];
     switch (c.ip->kind()) {
+        // A captured state stands in for key 0, so it is held to the limit
+        // keys are held to (max_key_value): otherwise a curve that overshoots
+        // would feed its overshoot back in at every restart (program.cpp's
+        // bound covers one segment from keys within the limit).
         case InterpolatorKind::Pos:
         case InterpolatorKind::Trail:
-            if (t != nullptr) c.start[0] = t->translation.x, c.start[1] = t->translation.y, c.start[2] = t->translation.z;
+            if (t != nullptr) {
+                c.start[0] = clamp_key(t->translation.x), c.start[1] = clamp_key(t->translation.y);
+                c.start[2] = clamp_key(t->translation.z);
+            }
             break;
         case InterpolatorKind::Scale:
-            if (t != nullptr) c.start[0] = t->scale.x, c.start[1] = t->scale.y, c.start[2] = t->scale.z;
+            if (t != nullptr) {
+                c.start[0] = clamp_key(t->scale.x), c.start[1] = clamp_key(t->scale.y), c.start[2] = clamp_key(t->scale.z);
+            }
             break;
         case InterpolatorKind::QuatRot:
             if (t != nullptr) {

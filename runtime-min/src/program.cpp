@@ -7,6 +7,49 @@
 // once, and playback then indexes without checks. max_tables bounds DAG
 // amplification: in a tree every table takes at least 4 bytes of its own, so
 // more visits than size / 4 mean shared offsets, which compilers never write.
+//
+// Why the magnitudes are bounded (max_key_value V = 1e10 and max_tcb T = 10,
+// program.h): so that every value a Player samples is finite. Worked out for
+// the numeric channels (channels.cpp, curves.cpp, quat.cpp), in double unless
+// said otherwise, with every key component |p| <= V (exact values checked one
+// by one; quantized ones lie between min and the decoded top integer, both
+// checked, as decoding is monotonic):
+//   1. The segment parameter s is in [0, 1] (clock.cpp key_segment: y - c
+//      with c = ceil(y) - 1, or the last key; ease maps [0, 1] into [0, 1];
+//      the follow-path look-ahead s + 0.01 wraps back below 1).
+//   2. Linear, discrete: a convex combination of two keys, |v| <= V.
+//   3. Kochanek-Bartels tangents: each factor |1 +- t|, |1 +- c|, |1 +- b| is
+//      at most 1 + T = 11, so each coefficient (1-t)(1+-c)(1+-b)/2 is at most
+//      11^3 / 2 = 665.5; a key difference is at most 2V; the timing
+//      correction 2 d1 / (d0 + d1) is in (0, 2] (d0, d2 >= 0, d1 > 0). So
+//      |out|, |in| <= 2 * 665.5 * 2V * 2 = 5324 V. (Catmull-Rom `b` and
+//      Follow are the case t = c = b = 0.)
+//   4. Hermite on [0, 1]: h00 + h01 = 1 with both in [0, 1], |h10|, |h11| <=
+//      4/27, so |v| <= V + 4/27 * 2 * 5324 V = (1 + 42592/27) V < 1579 V
+//      = 1.579e13 =: H. Intermediate products stay below 1e14, and H is far
+//      inside float (FLT_MAX = 3.4e38): translations, scales, colours and
+//      AxisRot angles are finite as floats, as are trail points (p - pivot,
+//      |.| <= H + V, in float).
+//   5. Rotations: unit quaternions (keys verified unit to 1e-4 or decoded
+//      from smallest-three with Q4; slerp, squad, axis_angle of a finite
+//      angle and rotation_between normalise), so every entry of the rotation
+//      matrix is at most 1.001 in magnitude. The follow-path direction
+//      divides by a length l only when l > 1e-9, and its squares are below
+//      (2H)^2 = 1e27.
+//   6. The composed matrix (quat.cpp compose): the linear part s_i * r_ji is
+//      at most 1.001 H; the translation c_j + t_j - sum_i c_i L_ij is at most
+//      V + H + 3 * V * 1.001 H < 4.8e23 (pivot and a target's initial scale
+//      are bounded by V too). Matrix keys are copied, not computed: |m| <= V.
+//   7. A timeline entry's `b`/`t` velocity curve is the same Hermite over
+//      positions 0, 1, 2, ... (differences 1): finite, and it only picks the
+//      key segment, so 1 still holds.
+// So the largest sampled magnitude is below 4.8e23, 14 orders of magnitude
+// inside float. One caveat the limits cannot cover: `*` on key 0 starts from
+// the target's state captured at the animation's start, which is itself a
+// sampled value (up to H, not V); a chain of such captures, each taken while
+// the previous curve overshoots, grows the envelope by up to H / V each time,
+// so the player must clamp what it captures to max_key_value for the bound
+// to hold through restarts (channels.cpp capture()).
 #include "hsfanim/rt/program.h"
 
 #include <cmath>
@@ -33,6 +76,9 @@ std::size_t len(const V* v) {
 
 bool finite(float x) { return std::isfinite(x); }
 bool finite(const fb::Vec3* v) { return v == nullptr || (finite(v->x()) && finite(v->y()) && finite(v->z())); }
+bool in_range(const fb::Vec3* v) {
+    return v == nullptr || (key_value_in_range(v->x()) && key_value_in_range(v->y()) && key_value_in_range(v->z()));
+}
 bool unit(double x, double y, double z, double w) { return std::fabs(std::sqrt(x * x + y * y + z * z + w * w) - 1) <= 1e-4; }
 bool unit(const fb::Vec3* v) { return v == nullptr || unit(v->x(), v->y(), v->z(), 0); }
 
@@ -77,6 +123,9 @@ private:
                 return fail("E1: target %zu has an unknown kind or camera role", i);
             }
             if (!finite(t->pivot()) || !finite(t->scale())) return fail("I5: target %zu has a value that is not finite", i);
+            if (!in_range(t->pivot()) || !in_range(t->scale())) {
+                return fail("target %zu has a pivot or scale beyond %g in magnitude", i, double{max_key_value});
+            }
             if (const fb::Quat* q = t->rotation(); q != nullptr && !unit(q->x(), q->y(), q->z(), q->w())) {
                 return fail("target %zu has a rotation that is not a unit quaternion", i);
             }
@@ -103,6 +152,9 @@ private:
             const fb::Tcb* x = tcb->Get(u(k));
             if (!finite(x->tension()) || !finite(x->continuity()) || !finite(x->bias())) {
                 return fail("I5: %s %zu has a TCB parameter that is not finite", what, i);
+            }
+            if (!tcb_in_range(x->tension()) || !tcb_in_range(x->continuity()) || !tcb_in_range(x->bias())) {
+                return fail("%s %zu has a TCB parameter beyond %g in magnitude", what, i, double{max_tcb});
             }
         }
         return true;
@@ -147,7 +199,7 @@ private:
             const Ticks ticks(*t);
             if (ticks.empty()) return fail("T1: timeline %zu has no ticks", i);
             for (std::uint32_t k = 0; k < ticks.size(); ++k) {
-                if (ticks[k] > 2147483647U) return fail("T1: timeline %zu has a tick of 2^31 or more", i);
+                if (ticks[k] > max_time) return fail("T1: timeline %zu has a tick of 2^31 or more", i);
                 if (k > 0 && ticks[k] <= ticks[k - 1]) return fail("T1: timeline %zu has ticks that do not increase", i);
             }
             if (!modifiers(t->modifiers(), t->tcb(), ticks.size(), "timeline", i)) return false;
@@ -207,12 +259,17 @@ private:
             if (!finite(min) || !finite(step) || step < 0 || !finite(dequantize(min, step, top))) {
                 return fail("Q3: interpolator %zu has a quantization range that is not finite", i);
             }
+            // Decoding is monotonic in q (step >= 0, one rounding), so every key decodes
+            // within [min, dequantize(min, step, top)]: both ends bound them all.
+            if (!key_value_in_range(min) || !key_value_in_range(dequantize(min, step, top))) {
+                return fail("interpolator %zu has quantized keys beyond %g in magnitude", i, double{max_key_value});
+            }
         }
         return true;
     }
 
-    // P1-P3 of a decimal interpolator (dec_base present). Lengths and ranges
-    // are O(1) per component; quaternions are decoded once per key, as exact
+    // P1-P3 of a decimal interpolator (dec_base present). Lengths are O(1)
+    // per component; quaternions are decoded once per key, as exact
     // ones are checked once per key.
     bool decimal(const fb::Interpolator& ip, std::size_t i) {
         const fb::InterpolatorKind kind = ip.kind();
@@ -231,13 +288,10 @@ private:
             const unsigned bits = ip.dec_bits()->Get(c);
             if (bits > 32) return fail("P2: interpolator %zu has a decimal width over 32 bits", i);
             record += bits;
-            const std::int32_t base = ip.dec_base()->Get(c);
-            const auto top = static_cast<std::uint32_t>((std::uint64_t{1} << bits) - 1);
-            if (!finite(decimal_value(base, ip.dec_digits(), 0)) ||
-                !finite(decimal_value(base, ip.dec_digits(), top))) {
-                return fail("P3: interpolator %zu has a decimal range that is not finite", i);
-            }
         }
+        // P3 needs no check: |base + q| < 2^31 + 2^32 and d >= 0, so every
+        // decoded value is finite and within max_key_value.
+        static_assert(2147483648.0 + 4294967295.0 < double{max_key_value});
         const std::uint64_t total = std::uint64_t{ip.key_count()} * record;
         const auto* packed = ip.dec_keys();
         if (!bit_stream(packed, total, "P2", "interpolator", i)) return false;
@@ -285,6 +339,9 @@ private:
                 }
                 for (fbs::uoffset_t v = 0; v < ip->values()->size(); ++v) {
                     if (!finite(ip->values()->Get(v))) return fail("I5: interpolator %zu has a value that is not finite", i);
+                    if (!key_value_in_range(ip->values()->Get(v))) {
+                        return fail("interpolator %zu has a key value beyond %g in magnitude", i, double{max_key_value});
+                    }
                 }
                 if (kind == fb::InterpolatorKind::QuatRot) {
                     const auto* v = ip->values();
@@ -340,8 +397,8 @@ private:
                 return fail("A2: animation %zu names interpolators that do not exist", i);
             }
             if (a->interpolator_count() > 0 && a->timeline() < 0) return fail("A2: animation %zu has interpolators but no timeline", i);
-            if (a->loop() > 0x7fffffffU || a->delay() > 0x7fffffffU || a->current_tick() > 0x7fffffffU ||
-                a->accel_time() > 0x7fffffffU || a->decel_time() > 0x7fffffffU) {
+            if (a->loop() > max_time || a->delay() > max_time || a->current_tick() > max_time ||
+                a->accel_time() > max_time || a->decel_time() > max_time) {
                 return fail("animation %zu has a time of 2^31 ticks or more", i);
             }
             if (a->timeline() >= 0) {
@@ -412,7 +469,7 @@ private:
     bool sensors() {
         for (std::size_t i = 0; i < len(d_.sensors()); ++i) {
             const fb::Sensor* s = d_.sensors()->Get(u(i));
-            if (s->delay() > 0x7fffffffU) return fail("sensor %zu has a delay of 2^31 ticks or more", i);
+            if (s->delay() > max_time) return fail("sensor %zu has a delay of 2^31 ticks or more", i);
             for (std::size_t c = 0; c < len(s->conditions()); ++c) {
                 const fb::Condition* x = s->conditions()->Get(u(c));
                 if (!in_enum(x->event(), fb::Event::MAX)) return fail("E1: sensor %zu condition %zu has an unknown event", i, c);
@@ -421,7 +478,7 @@ private:
             for (std::size_t a = 0; a < len(s->actions()); ++a) {
                 const fb::Action* x = s->actions()->Get(u(a));
                 // An unknown action type is allowed: players ignore it (E1).
-                if (x->delay() > 0x7fffffffU || x->value_delay() > 0x7fffffffU) {
+                if (x->delay() > max_time || x->value_delay() > max_time) {
                     return fail("sensor %zu action %zu has a delay of 2^31 ticks or more", i, a);
                 }
                 if (!reference(x->target_kind(), x->target(), "action", i, a)) return false;

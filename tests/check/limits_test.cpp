@@ -34,7 +34,7 @@ TEST_CASE("limits: the largest times, counts and weights and the shortest vector
         "  <TargetObject Name=\"panel\" Path=\"SPATH:MODEL/panel\" Rotation=\"1e-150 0 0 0\">\n"
         "    <SubTarget Name=\"faces\" Type=\"FACES\" Indices=\"0 4294967295\"/>\n"
         "  </TargetObject>\n"
-        "  <Animation Name=\"a\" Target=\"TOB:panel\" Loop=\"4294967295\" Delay=\"2147483647\"\n"
+        "  <Animation Name=\"a\" Target=\"TOB:panel\" Loop=\"2147483647\" Delay=\"2147483647\"\n"
         "             CurrentTick=\"2147483647\">\n"
         "    <Timeline>0 2147483647</Timeline>\n"
         "    <TrailInterpolator Weight=\"-2147483648\">[0 0 0] [1 0 0]</TrailInterpolator>\n"

@@ -9,6 +9,7 @@
 #include "hsfanim/hoops/dialect.h"
 #include "hsfanim/hoops/hsf.h"
 #include "hsfanim/hoops/migrate.h"
+#include "hsfanim/model/load.h"
 
 namespace {
 
@@ -107,7 +108,7 @@ TEST_CASE("dialect: malformed input gets a position") {
     CHECK(first(parse("<A N=\"\xff\"/>")->sink).starts_with("1:7 XML_ENCODING"));
     CHECK(first(parse("")->sink) == "1:1 HOOPS_SYNTAX no element in the input");
     CHECK(first(parse("<")->sink) == "1:1 HOOPS_SYNTAX '<' without a tag name");
-    CHECK(first(parse("<1a/>")->sink) == "1:2 HOOPS_SYNTAX '1a' is not a name that XML can hold");
+    CHECK(first(parse("<1a/>")->sink).starts_with("1:2 HOOPS_SYNTAX '1a' is not a name that XML can hold"));
     CHECK(first(parse("<!-- never closed")->sink).starts_with("1:1 HOOPS_SYNTAX unterminated comment"));
 }
 
@@ -159,6 +160,85 @@ TEST_CASE("migrate: quaternion keys get 'b' except the last and those marked") {
                                      "<QuatRotInterpolator>[ 0 0 0 1] [l 0 0 0 1] [[es 2] 0 0 0 1] [r 0 0 0 1] [0 0 0 1]"
                                      "</QuatRotInterpolator></Animation></Animdef>", sink);
     CHECK(xml.find(">[b 0 0 0 1] [l 0 0 0 1] [[es 2] 0 0 0 1] [b r 0 0 0 1] [0 0 0 1]<") != std::string::npos);
+}
+
+// Whether `xml` loads as the loader reads it (libxml2 with namespaces, no schema).
+bool loads(const std::string& xml) {
+    model::LoadOptions o;
+    o.validate_schema = false;
+    diag::DiagnosticSink sink;
+    return model::load(xml, "migrated.xml", o, sink).has_value();
+}
+
+TEST_CASE("dialect: names are XML names, with at most one ':' (fuzz_migrate: output-not-xml)") {
+    // HOOPS skips unknown attributes; XML with namespaces refuses these names.
+    CHECK(first(parse("<A In::dices=\"0 1\"/>")->sink)
+              .starts_with("1:4 HOOPS_SYNTAX 'In::dices' is not a name that XML can hold: more than one ':'"));
+    CHECK(first(parse("<A :b=\"1\"/>")->sink).find("a ':' at the start") != std::string::npos);
+    CHECK(first(parse("<A b:=\"1\"/>")->sink).find("a ':' at the end") != std::string::npos);
+    CHECK(first(parse("<a:b:c/>")->sink).starts_with("1:2 HOOPS_SYNTAX 'a:b:c' is not a name"));
+    // Non-ASCII names follow XML 1.0's name characters: U+00D7 (multiplication sign) is not one.
+    CHECK(first(parse("<A a\xC3\x97=\"1\"/>")->sink).find("a character that a name cannot hold") != std::string::npos);
+    CHECK(parse("<A \xC3\xA9t\xC3\xA9=\"1\" a\xC2\xB7" "b=\"2\"/>")->doc.has_value());
+    CHECK(first(parse("<A N=\"\xEF\xBF\xBF\"/>")->sink) == "1:7 HOOPS_SYNTAX the non-character U+FFFF (XML cannot hold it)");
+    CHECK(first(parse("<A " + std::string(50001, 'n') + "=\"1\"/>")->sink).find("at most 50000") != std::string::npos);
+}
+
+TEST_CASE("migrate: namespace prefixes must be declared, and declarations be ones XML allows") {
+    // The first error ("line:col CODE message"); notes may come before it.
+    const auto refused = [](const std::string& text) {
+        diag::DiagnosticSink sink;
+        CHECK(migrated(text, sink) == "<failed>");
+        for (const diag::Diagnostic& d : sink.diagnostics()) {
+            if (d.severity != diag::Severity::error) continue;
+            const auto lc = d.location.source ? d.location.source->line_col(d.location.offset) : diag::LineCol{};
+            return std::to_string(lc.line) + ":" + std::to_string(lc.col) + " " + std::string(d.id()) + " " +
+                   d.message;
+        }
+        return std::string();
+    };
+    // What MVO writes migrates, and loads.
+    diag::DiagnosticSink ok;
+    const std::string xml = migrated(
+        "<Animdef xmlns:xsi = \"http://www.w3.org/2001/XMLSchema-instance\" xsi:noNamespaceSchemaLocation = \"x.xsd\" "
+        "xml:lang=\"en\"><Animation xmlns:a=\"urn:a\" a:b=\"1\"/></Animdef>",
+        ok);
+    CHECK(loads(xml));
+    CHECK(refused("<Animdef xsi:x=\"1\"/>") ==
+          "1:10 HOOPS_SYNTAX the namespace prefix 'xsi' of attribute 'xsi:x' is not declared (by an xmlns:xsi "
+          "attribute here or on an enclosing element)");
+    CHECK(refused("<Animdef><A xmlns:a=\"urn:a\"/><B a:x=\"1\"/></Animdef>").starts_with("1:33 HOOPS_SYNTAX the namespace prefix 'a'"));
+    CHECK(refused("<a:Animdef/>").starts_with("1:2 HOOPS_SYNTAX the namespace prefix 'a' of '<a:Animdef>'"));
+    CHECK(refused("<xmlns:Animdef/>").find("the prefix xmlns") != std::string::npos);
+    CHECK(refused("<Animdef xmlns:a=\"\"/>").find("declares an empty namespace") != std::string::npos);
+    CHECK(refused("<Animdef xmlns:a=\"a b\"/>").starts_with("1:19 HOOPS_SYNTAX the namespace name 'a b'"));
+    CHECK(refused("<Animdef xmlns=\"http://x:/\"/>").find("is not a URI reference") != std::string::npos);
+    // HOOPS keeps "&#10;" as written; libxml2 sees its '&' as "&#38;", and a second '#' (fuzz_migrate:
+    // namespace-uri-with-reference).
+    CHECK(refused("<Animdef xmlns:xsi=\"http://www.w3.org/20&#10;LSchema-instance\"/>").find("is not a URI reference") !=
+          std::string::npos);
+    CHECK(refused("<Animdef xmlns:a=\"http://x/a&b#c\"/>").find("is not a URI reference") != std::string::npos);
+    CHECK(refused("<Animdef xmlns:xml=\"urn:a\"/>").find("the prefix xml can only be bound") != std::string::npos);
+    CHECK(refused("<Animdef xmlns:xmlns=\"urn:a\"/>").find("reserved prefix xmlns") != std::string::npos);
+    CHECK(refused("<Animdef xmlns=\"http://www.w3.org/2000/xmlns/\"/>").find("is reserved") != std::string::npos);
+    CHECK(refused("<Animdef xmlns:a=\"urn:x\" xmlns:b=\"urn:x\" a:c=\"1\" b:c=\"2\"/>")
+              .starts_with("1:50 HOOPS_SYNTAX attribute 'b:c' has the namespace and local name of another"));
+}
+
+TEST_CASE("migrate: whatever migrates loads as XML") {
+    // Each of these migrates; the writer's output must be well-formed with namespaces.
+    for (const char* text : {
+             "<Animdef Name=\"a&b<c>\\\" Vendor='x'><Animation Target=\"SPATH:a\"><Timeline>0 1</Timeline>"
+             "<PosInterpolator>[0 0 0] \"]]>&amp;\" [b 1 2 3]</PosInterpolator></Animation></Animdef>",
+             "<Animdef xmlns=\"http://example.com/a?b#c\" xmlns:p=\"urn:p\"><p:Animation p:Name=\"x\" Name=\"y\"/></Animdef>",
+             "<Animdef xmlns:a=\"http://x/a&b\" a:b=\"1\"/>",
+             "<Animdef \xC3\xA9=\"\xC2\x85\x7F\"/>",
+         }) {
+        diag::DiagnosticSink sink;
+        const std::string xml = migrated(text, sink);
+        REQUIRE_MESSAGE(xml != "<failed>", text);
+        CHECK_MESSAGE(loads(xml), xml);
+    }
 }
 
 TEST_CASE("hsf: the embedded block is found from its declaration to its end tag") {

@@ -243,14 +243,15 @@ TEST_CASE("quantize: constant, negative, tiny and huge ranges") {
         CHECK(r.max_error == 0);
         CHECK(r.bits <= 3);
     }
+    // Key values lie within +-1e10 (hsfanim/check/limits.h): the largest ranges a document can have.
     SUBCASE("huge") {
-        const std::string xml = document("PosInterpolator", random_values(3 * 100, -1e30, 1e30, 3), 3);
+        const std::string xml = document("PosInterpolator", random_values(3 * 100, -1e10, 1e10, 3), 3);
         for (const unsigned bits : kBits) check_track(xml, quantizing(bits));
-        check_track(xml, quantizing(16, 1e26));
+        check_track(xml, quantizing(16, 1e6));
     }
-    SUBCASE("the whole float range") {
+    SUBCASE("the whole range of key values") {
         std::vector<double> v;
-        for (int k = 0; k < 20; ++k) v.insert(v.end(), {k % 2 == 0 ? -3.4e38 : 3.4e38, 0, k * 1e37});
+        for (int k = 0; k < 20; ++k) v.insert(v.end(), {k % 2 == 0 ? -1e10 : 1e10, 0, k * 5e8});
         const std::string xml = document("PosInterpolator", v, 3);
         for (const unsigned bits : kBits)
             check_track(xml, quantizing(bits));  // quantized or kept exact, never wrong

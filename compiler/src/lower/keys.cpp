@@ -130,6 +130,21 @@ PlanModifiers collect(const std::vector<ItemModifiers>& items) {
     return out;
 }
 
+// The [t T C B] parameters of `m` against check::kMaxTcb (the checker's
+// rule, rules_keys.cpp): false after refusing the first one outside it.
+bool tcb_fits(const model::Modifiers& m, const std::string& path, Refusal& refusal) {
+    for (std::uint8_t i = 0; i < m.token_count; ++i) {
+        if (m.tokens[i].kind != ModKind::tcb) continue;
+        for (const double p : {m.tension, m.continuity, m.bias}) {
+            if (check::tcb_in_range(p)) continue;
+            refusal.refuse(Code::NUMBER_INVALID, m.tokens[i].at, {check::number_text(p), check::kTcbRange}, path);
+            return false;
+        }
+        return true;
+    }
+    return true;
+}
+
 // ---- messages ---------------------------------------------------------------------------------
 
 fb::ColorComponent color_component(std::string_view text) {
@@ -195,8 +210,10 @@ std::optional<PlanTimeline> lower_timeline(const model::Timeline& t, Refusal& re
     }
     PlanTimeline out;
     std::vector<ItemModifiers> mods;
+    if (!tcb_fits(t.modifiers, t.path + "/@Modifiers", refusal)) return std::nullopt;
     const model::TimelineEntry* prev = nullptr;
     for (const model::TimelineEntry& e : t.entries) {
+        if (!tcb_fits(e.modifiers, t.path, refusal)) return std::nullopt;
         if (e.tick < 0) {
             refusal.refuse(Code::TICK_NEGATIVE, e.at, {std::to_string(e.tick)}, t.path);
             return std::nullopt;
@@ -249,11 +266,13 @@ std::optional<PlanInterpolator> lower_interpolator(const model::Interpolator& ip
 
     std::vector<ItemModifiers> mods;
     mods.reserve(m);
+    if (!tcb_fits(ip.modifiers, ip.path + "/@Modifiers", refusal)) return std::nullopt;
     for (const model::Key& key : ip.keys) {
         if (key.refused) {  // the item parser has said what is wrong with it
             refusal.refuse_reported();
             return std::nullopt;
         }
+        if (!tcb_fits(key.modifiers, ip.path, refusal)) return std::nullopt;
         mods.push_back(resolve(key.modifiers, k.key_modifiers, ip.modifiers, k.default_modifiers));
         if (k.strings != 0) {
             if (!key.has_text || key.count != 0) {
@@ -300,7 +319,15 @@ std::optional<PlanInterpolator> lower_interpolator(const model::Interpolator& ip
             out.values.insert(out.values.end(), q.begin(), q.end());
             continue;
         }
-        for (std::uint32_t i = 0; i < k.numbers; ++i) out.values.push_back(static_cast<float>(v[i]));
+        for (std::uint32_t i = 0; i < k.numbers; ++i) {
+            // check::kMaxKeyValue is a float exactly: a value within it stays within it as a float.
+            if (!check::key_value_in_range(v[i])) {
+                refusal.refuse(Code::NUMBER_INVALID, key.at, {check::number_text(v[i]), check::kKeyValueRange},
+                               ip.path);
+                return std::nullopt;
+            }
+            out.values.push_back(static_cast<float>(v[i]));
+        }
     }
     out.mods = collect(mods);
 

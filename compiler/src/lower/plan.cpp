@@ -55,16 +55,17 @@ std::optional<std::uint32_t> time_value(std::int64_t v, model::Offset at, const 
     return static_cast<std::uint32_t>(v);
 }
 
-// A count (Loop, TicksPerSecond): 0..2^32-1.
-std::optional<std::uint32_t> count_value(std::int64_t v, model::Offset at, const char* what,
+// A count: 0..max, check::kMaxLoop for Loop, check::kMaxCount for TicksPerSecond.
+std::optional<std::uint32_t> count_value(std::int64_t v, std::int64_t max, model::Offset at, const char* what,
                                          const std::string& path, Refusal& refusal) {
     if (v < 0) {
         refusal.refuse(Code::TIME_NEGATIVE, at, {what, std::to_string(v)}, path);
         return std::nullopt;
     }
-    if (v > check::kMaxCount) {
+    if (v > max) {
         refusal.refuse(Code::NUMBER_INVALID, at,
-                       {std::to_string(v), std::string("; ") + what + " must be below 2^32"}, path);
+                       {std::to_string(v), std::string("; ") + what + " must be below " + check::below_bound(max)},
+                       path);
         return std::nullopt;
     }
     return static_cast<std::uint32_t>(v);
@@ -112,7 +113,7 @@ private:
         if (tps <= 0) {
             refusal_.refuse(Code::TICKS_PER_SECOND, r.ticks_per_second.value_at, {std::to_string(tps)},
                             r.path + "/@TicksPerSecond");
-        } else if (auto v = count_value(tps, r.ticks_per_second.value_at, "TicksPerSecond",
+        } else if (auto v = count_value(tps, check::kMaxCount, r.ticks_per_second.value_at, "TicksPerSecond",
                                         r.path + "/@TicksPerSecond", refusal_)) {
             plan_.ticks_per_second = *v;
         }
@@ -219,7 +220,9 @@ private:
                                       std::uint32_t& out) {
                 if (auto t = time_value(v.value, v.at, what, path, refusal_)) out = *t;
             };
-            if (auto loop = count_value(a.loop.value, a.loop.at, "Loop", path, refusal_)) p.loop = *loop;
+            if (auto loop = count_value(a.loop.value, check::kMaxLoop, a.loop.at, "Loop", path, refusal_)) {
+                p.loop = *loop;
+            }
             p.rloop = a.rloop.value != 0;
             set_time(a.delay, "Delay", p.delay);
             p.active = a.active.value != 0;

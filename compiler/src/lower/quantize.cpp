@@ -20,8 +20,10 @@
 // Vector components: min is the smallest value of the component; step its
 // range / (2^b - 1) as a float rounded up, so that min + step * (2^b - 1)
 // reaches the largest value (stepped down one ulp if that would overflow
-// float: Q3); each value takes the nearest integer, or a neighbour of it when
-// the float rounding of the decoded value makes that one nearer.
+// float, Q3, or pass rt::max_key_value, which the runtime refuses; a track
+// that still does stays exact); each value takes the nearest integer, or a
+// neighbour of it when the float rounding of the decoded value makes that
+// one nearer.
 // Quaternions: normalised in double; the largest component is the first of
 // largest magnitude; the other three take their nearest integers, pulled
 // towards 0 (largest magnitude first) if their squares would sum past 1 (Q4;
@@ -39,6 +41,7 @@
 #include "bit_stream.h"
 #include "packing.h"
 #include "hsfanim/rt/keys.h"
+#include "hsfanim/rt/program.h"
 
 namespace hsfanim::lower {
 namespace {
@@ -127,8 +130,10 @@ bool ranges(const Track& t, unsigned bits, std::vector<float>& min, std::vector<
             // float * (2^16 - 1) is exact in double, so this compares exactly.
             while (double{s} * levels < range) s = std::nextafter(s, std::numeric_limits<float>::infinity());
             if (!std::isfinite(s)) return false;
-            if (!std::isfinite(rt::dequantize(lo, s, top))) s = std::nextafter(s, 0.0F);
-            if (!std::isfinite(rt::dequantize(lo, s, top))) return false;
+            // The runtime refuses a track whose top integer decodes beyond rt::max_key_value (or
+            // overflows): step down one ulp, as for overflow, else keep the track exact.
+            if (!rt::key_value_in_range(rt::dequantize(lo, s, top))) s = std::nextafter(s, 0.0F);
+            if (!rt::key_value_in_range(rt::dequantize(lo, s, top))) return false;
         }
         min.push_back(lo);
         step.push_back(s);

@@ -117,7 +117,18 @@ TargetTable::TargetTable(const model::Document& doc, const check::Resolved& reso
             p.camera = split->camera;
         }
         p.name = t.name.text;
-        if (t.pivot.value) p.pivot = to_vec3(*t.pivot.value);
+        // check::kMaxKeyValue (the checker's rule, rules_keys.cpp): pivot and scale enter the
+        // composed matrix, whose finiteness runtime-min's verifier argues from this bound.
+        const auto fits = [&](const model::Attr<model::Vec3>& attr, const char* what) {
+            for (const double v : *attr.value) {
+                if (check::key_value_in_range(v)) continue;
+                refusal.refuse(diag::Code::NUMBER_INVALID, attr.value_at,
+                               {check::number_text(v), check::kKeyValueRange}, t.path + "/@" + what);
+                return false;
+            }
+            return true;
+        };
+        if (t.pivot.value && fits(t.pivot, "Pivot")) p.pivot = to_vec3(*t.pivot.value);
         if (t.rotation.value) {
             if (check::zero_length(t.rotation.value->data(), 4)) {
                 refusal.refuse(diag::Code::KEY_QUAT_ZERO, t.rotation.value_at, {}, t.path + "/@Rotation");
@@ -125,7 +136,7 @@ TargetTable::TargetTable(const model::Document& doc, const check::Resolved& reso
                 p.rotation = unit_quat(t.rotation.value->data());
             }
         }
-        if (t.scale.value) p.scale = to_vec3(*t.scale.value);
+        if (t.scale.value && fits(t.scale, "Scale")) p.scale = to_vec3(*t.scale.value);
         p.collision = t.collision.value_or(0) != 0;
         for (const model::SubTarget& s : t.sub_targets) {
             PlanSubTarget ps;

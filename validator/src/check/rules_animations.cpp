@@ -86,21 +86,22 @@ void check_loop(const Context& ctx, const ResolvedAnimation& a, const model::Tim
 }
 
 // A3 (and A5 for the upper bound of TicksPerSecond): a time in ticks,
-// 0..kMaxTime, or a count, 0..kMaxCount (limits.h).
-enum class Range : std::uint8_t { time, count };
+// 0..kMaxTime, a Loop, 0..kMaxLoop, or a count, 0..kMaxCount (limits.h).
+enum class Range : std::uint8_t { time, loop, count };
 
 void check_range(const Context& ctx, const model::Attr<std::int64_t>& attr, const char* name,
                  const std::string& element_path, Range range = Range::time) {
     if (!attr.present || !attr.value) return;
     const std::int64_t v = *attr.value;
     const std::string path = element_path + "/@" + name;
+    const std::int64_t max = range == Range::loop ? kMaxLoop : kMaxCount;
     if (v < 0) {
         ctx.report(Code::TIME_NEGATIVE, attr.value_at, {name, std::to_string(v)}, path);
     } else if (range == Range::time && v > kMaxTime) {
         ctx.report(Code::TICK_RANGE, attr.value_at, {std::to_string(v), std::to_string(kMaxTime)}, path);
-    } else if (range == Range::count && v > kMaxCount) {
+    } else if (range != Range::time && v > max) {
         ctx.report(Code::NUMBER_INVALID, attr.value_at,
-                   {std::to_string(v), std::string("; ") + name + " must be below 2^32"}, path);
+                   {std::to_string(v), std::string("; ") + name + " must be below " + below_bound(max)}, path);
     }
 }
 
@@ -109,7 +110,7 @@ void check_times(const Context& ctx, const model::Animation& n) {
     check_range(ctx, n.accel_time, "AccelTime", n.path);
     check_range(ctx, n.decel_time, "DecelTime", n.path);
     check_range(ctx, n.current_tick, "CurrentTick", n.path);
-    check_range(ctx, n.loop, "Loop", n.path, Range::count);
+    check_range(ctx, n.loop, "Loop", n.path, Range::loop);
 }
 
 // A4

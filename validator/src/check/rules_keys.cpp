@@ -37,7 +37,10 @@
 // KEY_ARITY ("0 numbers and a string"), so that a bare misspelt word is not
 // silently read as nothing. Values are judged (K2) only on keys of the right
 // arity, so one mistake gives one diagnostic.
-// K2 also covers TargetObject Rotation, the other quaternion of the format.
+// K2 also covers TargetObject Rotation, the other quaternion of the format,
+// and the magnitudes the format holds (limits.h: kMaxKeyValue for key values
+// and a TargetObject's Pivot and Scale, kMaxTcb for [t T C B] wherever it is
+// written), as NUMBER_INVALID.
 // K2 and K4: a quaternion, axis or direction is zero when it has no length
 // to normalise (check::zero_length), also when its tiny components only
 // underflow to it.
@@ -160,7 +163,44 @@ void check_quaternion(const Context& ctx, const double* q, model::Offset at,
     }
 }
 
+// A key's numbers against the format's range (limits.h): the first one
+// outside it, once per key. QuatRot keys are normalised, so any finite one fits.
+void check_magnitudes(const Context& ctx, const model::Interpolator& ip, const model::Key& key) {
+    if (ip.kind == InterpKind::quat_rot) return;
+    const double* v = ip.numbers.data() + key.first;
+    for (std::size_t i = 0; i < key.count; ++i) {
+        if (key_value_in_range(v[i])) continue;
+        ctx.report(Code::NUMBER_INVALID, key.at, {number_text(v[i]), kKeyValueRange}, ip.path);
+        return;
+    }
+}
+
+// The [t T C B] parameters of `m` against kMaxTcb: the first one outside it,
+// at the 't' that carries it.
+void check_tcb(const Context& ctx, const Modifiers& m, const std::string& path) {
+    for (std::uint8_t i = 0; i < m.token_count; ++i) {
+        if (m.tokens[i].kind != ModKind::tcb) continue;
+        for (const double p : {m.tension, m.continuity, m.bias}) {
+            if (tcb_in_range(p)) continue;
+            ctx.report(Code::NUMBER_INVALID, m.tokens[i].at, {number_text(p), kTcbRange}, path);
+            return;
+        }
+        return;
+    }
+}
+
+// A TargetObject's Pivot or Scale against kMaxKeyValue.
+void check_vector(const Context& ctx, const model::Attr<model::Vec3>& attr, const std::string& path) {
+    if (!attr.value) return;
+    for (const double v : *attr.value) {
+        if (key_value_in_range(v)) continue;
+        ctx.report(Code::NUMBER_INVALID, attr.value_at, {number_text(v), kKeyValueRange}, path);
+        return;
+    }
+}
+
 void check_values(const Context& ctx, const model::Interpolator& ip, const model::Key& key) {
+    check_magnitudes(ctx, ip, key);
     const double* v = ip.numbers.data() + key.first;
     switch (ip.kind) {
         case InterpKind::quat_rot: check_quaternion(ctx, v, key.at, ip.path); break;
@@ -210,6 +250,7 @@ void check_interpolator(const Context& ctx, const model::Interpolator& ip) {
     check_modifiers(ctx, ip.modifiers, traits(ip.kind).default_modifiers,
                     std::string("the Modifiers of ") + article(element) + element,
                     ip.path + "/@Modifiers");
+    check_tcb(ctx, ip.modifiers, ip.path + "/@Modifiers");
     if (ip.kind == InterpKind::axis_rot && ip.modifiers.axis && is_zero(*ip.modifiers.axis)) {
         ctx.report(Code::AXIS_ZERO, ip.modifiers_attr.value_at, {}, ip.path + "/@Modifiers");
     }
@@ -232,14 +273,17 @@ void check_interpolator(const Context& ctx, const model::Interpolator& ip) {
             }
         }
         check_modifiers(ctx, key.modifiers, key_mods, key_what, ip.path);
+        check_tcb(ctx, key.modifiers, ip.path);
     }
 }
 
 void check_timeline(const Context& ctx, const model::Timeline& t) {
     check_modifiers(ctx, t.modifiers, kTimelineModifiers, "the Modifiers of a Timeline",
                     t.path + "/@Modifiers");
+    check_tcb(ctx, t.modifiers, t.path + "/@Modifiers");
     for (const model::TimelineEntry& e : t.entries) {
         check_modifiers(ctx, e.modifiers, kTimelineModifiers, "a Timeline entry", t.path);
+        check_tcb(ctx, e.modifiers, t.path);
     }
 }
 
@@ -255,6 +299,8 @@ void check_keys(const Context& ctx) {
             check_interpolator(ctx, ip);
     }
     for (const model::TargetObject& t : ctx.doc.animdef.target_objects) {
+        check_vector(ctx, t.pivot, t.path + "/@Pivot");
+        check_vector(ctx, t.scale, t.path + "/@Scale");
         if (t.rotation.value) {
             check_quaternion(ctx, t.rotation.value->data(), t.rotation.value_at,
                              t.path + "/@Rotation");

@@ -64,19 +64,63 @@ std::size_t first_bad_utf8(std::string_view t) {
     return std::string_view::npos;
 }
 
-// Whether XML can hold `n` as an element or attribute name (ASCII rules;
-// bytes of UTF-8 sequences are accepted as name characters).
-bool xml_name(std::string_view n) {
-    if (n.empty()) return false;
-    const auto start = [](unsigned char c) {
-        return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c == ':' || c >= 0x80;
-    };
-    if (!start(static_cast<unsigned char>(n[0]))) return false;
-    for (const char ch : n) {
-        const auto c = static_cast<unsigned char>(ch);
-        if (!start(c) && !(c >= '0' && c <= '9') && c != '-' && c != '.') return false;
+// The code point of the UTF-8 sequence at t[i] (already checked well-formed),
+// and its length in `len`.
+char32_t code_point(std::string_view t, std::size_t i, std::size_t& len) {
+    const auto c = static_cast<unsigned char>(t[i]);
+    len = c < 0x80 ? 1 : (c & 0xE0) == 0xC0 ? 2 : (c & 0xF0) == 0xE0 ? 3 : 4;
+    char32_t cp = len == 1 ? c : c & (0x7F >> len);
+    for (std::size_t k = 1; k < len && i + k < t.size(); ++k) {
+        cp = (cp << 6) | (static_cast<unsigned char>(t[i + k]) & 0x3F);
     }
-    return true;
+    return cp;
+}
+
+// XML 1.0 (fifth edition, as libxml2 reads it) NameStartChar without ':',
+// and NameChar without ':'.
+bool name_start(char32_t c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || (c >= 0xC0 && c <= 0xD6) ||
+           (c >= 0xD8 && c <= 0xF6) || (c >= 0xF8 && c <= 0x2FF) || (c >= 0x370 && c <= 0x37D) ||
+           (c >= 0x37F && c <= 0x1FFF) || (c >= 0x200C && c <= 0x200D) || (c >= 0x2070 && c <= 0x218F) ||
+           (c >= 0x2C00 && c <= 0x2FEF) || (c >= 0x3001 && c <= 0xD7FF) || (c >= 0xF900 && c <= 0xFDCF) ||
+           (c >= 0xFDF0 && c <= 0xFFFD) || (c >= 0x10000 && c <= 0xEFFFF);
+}
+bool name_char(char32_t c) {
+    return name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.' || c == 0xB7 ||
+           (c >= 0x300 && c <= 0x36F) || (c >= 0x203F && c <= 0x2040);
+}
+
+// The longest name libxml2 reads without XML_PARSE_HUGE (XML_MAX_NAME_LENGTH).
+constexpr std::size_t kMaxNameBytes = 50000;
+
+// Why XML with namespaces cannot hold `n` as an element or attribute name,
+// or empty when it can: a name (XML 1.0 fifth edition) with at most one ':',
+// between two non-empty parts (a QName: XML readers that know namespaces,
+// libxml2 among them, refuse "a:b:c", ":a" and "a:"), at most kMaxNameBytes.
+// Whether its prefix is declared is the writer's check (writer.h).
+std::string name_problem(std::string_view n) {
+    if (n.empty()) return "an empty name";
+    if (n.size() > kMaxNameBytes) {
+        return "a name of " + std::to_string(n.size()) + " bytes: XML readers take at most " +
+               std::to_string(kMaxNameBytes);
+    }
+    bool start = true;  // at the start of the name or of the part after ':'
+    bool colon = false;
+    for (std::size_t i = 0, len = 0; i < n.size(); i += len) {
+        const char32_t c = code_point(n, i, len);
+        if (c == ':') {
+            if (colon) return "more than one ':' (XML namespaces allow one, between a prefix and a local name)";
+            if (start) return "a ':' at the start of the name";
+            colon = start = true;
+            continue;
+        }
+        if (start ? !name_start(c) : !name_char(c)) {
+            return start ? "a character that cannot start a name" : "a character that a name cannot hold";
+        }
+        start = false;
+    }
+    if (start) return "a ':' at the end of the name";
+    return {};
 }
 
 std::string shown(std::string_view s) {
@@ -181,7 +225,9 @@ bool Tokenizer::attribute(Element& e) {
         return fail(i_, "a tab or line break after the attribute name '" + shown(name) +
                             "': HOOPS reads it into the name; write a space");
     }
-    if (!xml_name(name)) return fail(name_at, "'" + shown(name) + "' is not a name that XML can hold");
+    if (const std::string why = name_problem(name); !why.empty()) {
+        return fail(name_at, "'" + shown(name) + "' is not a name that XML can hold: " + why);
+    }
     if (!count_token(name_at)) return false;
     while (i_ < t_.size() && t_[i_] == ' ') ++i_;
     if (i_ >= t_.size() || t_[i_] != '=') return fail(i_, "attribute '" + std::string(name) + "' has no '=' and value");
@@ -260,7 +306,9 @@ bool Tokenizer::start_tag() {
         return fail(at + 1 + ws, "a tab or line break after the tag name '" + shown(name.substr(0, ws)) +
                                      "': HOOPS reads it into the name and skips the element; write a space");
     }
-    if (!xml_name(name)) return fail(at + 1, "'" + shown(name) + "' is not a name that XML can hold");
+    if (const std::string why = name_problem(name); !why.empty()) {
+        return fail(at + 1, "'" + shown(name) + "' is not a name that XML can hold: " + why);
+    }
     if (open_.size() >= o_.max_depth) {
         sink_.report(Code::LIMIT_DEPTH, Location::at(src_, static_cast<Offset>(at)),
                      {std::to_string(open_.size() + 1), std::to_string(o_.max_depth)});
@@ -313,6 +361,13 @@ std::optional<DialectDocument> Tokenizer::run() {
         const auto c = static_cast<unsigned char>(t_[k]);
         if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') {
             fail(k, "control character " + std::to_string(c) + " (XML cannot hold it)");
+            return std::nullopt;
+        }
+        // U+FFFE and U+FFFF (EF BF BE, EF BF BF) are not XML characters either.
+        if (c == 0xEF && t_.substr(k + 1, 1) == "\xBF" && k + 2 < t_.size() &&
+            (t_[k + 2] == '\xBE' || t_[k + 2] == '\xBF')) {
+            fail(k, std::string("the non-character U+") + (t_[k + 2] == '\xBE' ? "FFFE" : "FFFF") +
+                        " (XML cannot hold it)");
             return std::nullopt;
         }
     }

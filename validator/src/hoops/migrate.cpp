@@ -44,6 +44,7 @@ std::optional<Migration> migrate(std::string_view bytes, const std::string& disp
     auto doc = parse_dialect(source, options.dialect, sink);
     if (!doc) return std::nullopt;
     if (!rewrite(*doc, sink)) return std::nullopt;
+    if (!check_writable(*doc, sink)) return std::nullopt;
     out.xml = write_xml(*doc);
     return out;
 }

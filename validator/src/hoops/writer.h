@@ -7,11 +7,24 @@
 
 #include <string>
 
+#include "hsfanim/diag/sink.h"
 #include "hsfanim/hoops/dialect.h"
 
 namespace hsfanim::hoops {
 
-/// The XML text of `doc` (its roots; comments and declarations are not kept).
+/// Whether write_xml(doc) is XML that a reader with namespaces (libxml2, the
+/// loader's) takes, beyond what the tokenizer ensures (characters, name
+/// syntax, one root): every prefix of an element or attribute name is
+/// declared by an `xmlns:p` in scope (or is `xml`); every namespace
+/// declaration is one XML allows (no empty or reserved namespace, no
+/// redeclared `xml` or `xmlns`, a namespace name that is a URI reference);
+/// no two attributes of an element share an expanded name; and no start tag
+/// is longer than XML readers buffer (libxml2: 10 MB). Otherwise reports
+/// HOOPS_SYNTAX at the input position that causes it and returns false.
+[[nodiscard]] bool check_writable(const DialectDocument& doc, diag::DiagnosticSink& sink);
+
+/// The XML text of `doc` (its roots; comments and declarations are not
+/// kept). Well-formed, with namespaces, when check_writable(doc) holds.
 [[nodiscard]] std::string write_xml(const DialectDocument& doc);
 
 }  // namespace hsfanim::hoops

@@ -10,7 +10,8 @@
 //     max_tables limits, then every invariant of the schema's header comment
 //     (D1-Q4: indices, counts, strides, increasing ticks, finite floats, enum
 //     ranges, the animation tree's shape, quantized keys' lengths, bits and
-//     ranges). The first failure is returned as an
+//     ranges), and the magnitudes below (max_key_value, max_tcb). The first
+//     failure is returned as an
 //     Error (code and message); nothing is opened.
 //   - The bytes are not copied when `data` is 8-byte aligned: the caller's
 //     buffer must then outlive the Program and stay unchanged. A misaligned
@@ -30,6 +31,30 @@ struct Document;
 }
 
 namespace hsfanim::rt {
+
+/// The largest tick, time and Loop Program::open accepts (2^31 - 1): a
+/// timeline tick, an animation's loop, delay, current_tick, accel_time and
+/// decel_time, a sensor's and an action's delay and value_delay.
+/// hsfanim/check/limits.h's kMaxTime and kMaxLoop are the same (kept equal
+/// by a static_assert in compiler/src/lower/refusal.cpp).
+inline constexpr std::uint32_t max_time = 0x7fffffff;
+
+/// The largest magnitude of a key value (every component of every numeric
+/// key, exact or quantized) and of a target's pivot and scale; and of a TCB
+/// parameter (tension, continuity, bias of keys and timeline entries).
+/// Program::open refuses a file with a value beyond them (an `invariant`
+/// error): with them, every value a Player samples is finite (program.cpp
+/// works the bound out). hsfanim/check/limits.h has the same limits for
+/// documents (kMaxKeyValue, kMaxTcb); a static_assert where both are seen
+/// (compiler/src/lower/refusal.cpp) keeps them equal. Both are floats exactly.
+inline constexpr float max_key_value = 1e10F;
+inline constexpr float max_tcb = 10.0F;
+
+/// Whether `v` is within max_key_value (false for NaN and infinities): the
+/// one check of a key value, whatever form it is stored in.
+[[nodiscard]] constexpr bool key_value_in_range(float v) { return v >= -max_key_value && v <= max_key_value; }
+/// Whether `v` is within max_tcb (false for NaN and infinities).
+[[nodiscard]] constexpr bool tcb_in_range(float v) { return v >= -max_tcb && v <= max_tcb; }
 
 /// The format version this runtime plays (major) and was written against (minor).
 inline constexpr std::uint16_t known_major = 1;
