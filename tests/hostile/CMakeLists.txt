@@ -43,3 +43,29 @@ if(STRACE AND NOT HSFANIM_SANITIZE)
                    ${PROJECT_SOURCE_DIR}/corpus/valid/axis_rotation/default_axis.xml)
   set_tests_properties(hostile.atomic_output PROPERTIES LABELS hostile SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
+
+# Out of memory fails closed (reliability.md §7 A.12): lint and compile in
+# process, through the tool's own subcommands, with the N-th allocation of
+# operator new or libxml2 failing, for every N. Its own executable: it
+# replaces the global operator new. Small files only: each needs a few
+# hundred runs per command (oom_sweep.cpp has the counts).
+add_executable(hostile_oom oom_sweep.cpp failing_allocator.cpp
+               ${PROJECT_SOURCE_DIR}/compiler/tool/lint.cpp
+               ${PROJECT_SOURCE_DIR}/compiler/tool/compile.cpp
+               ${PROJECT_SOURCE_DIR}/compiler/tool/front_end.cpp
+               ${PROJECT_SOURCE_DIR}/compiler/tool/report.cpp
+               ${PROJECT_SOURCE_DIR}/compiler/tool/options.cpp
+               ${PROJECT_SOURCE_DIR}/compiler/tool/inputs.cpp
+               ${PROJECT_SOURCE_DIR}/compiler/tool/atomic_file.cpp)
+target_include_directories(hostile_oom PRIVATE ${PROJECT_SOURCE_DIR}/compiler/tool
+                                               ${PROJECT_BINARY_DIR}/compiler/include)
+target_link_libraries(hostile_oom PRIVATE hsfanim::check hsfanim::lower PkgConfig::LIBXML2 fmt::fmt)
+hsfanim_warnings(hostile_oom)
+set(oom_corpus ${PROJECT_SOURCE_DIR}/corpus)
+add_test(NAME hostile.oom
+         COMMAND hostile_oom ${CMAKE_CURRENT_BINARY_DIR}/work/oom
+                 ${oom_corpus}/valid/position/linear.xml
+                 ${oom_corpus}/valid/position/tcb.xml
+                 ${oom_corpus}/valid/sensors/click.xml
+                 ${oom_corpus}/invalid/SCHEMA_INVALID/attribute_type.xml)
+set_tests_properties(hostile.oom PROPERTIES LABELS hostile TIMEOUT 120)

@@ -56,9 +56,33 @@ void collect_schema_error(void* ud, xmlErrorPtr e) {
     }
 }
 
+// Every libxml2 allocation goes through these, over whatever allocator was
+// installed before (the system's, or a test's): a failed one is counted, per
+// thread, so that read_xml() and schema_for() never trust a result that
+// libxml2 produced after running out of memory (it does not always say so).
+thread_local unsigned long t_allocation_failures = 0;
+xmlFreeFunc base_free = nullptr;
+xmlMallocFunc base_malloc = nullptr;
+xmlMallocFunc base_malloc_atomic = nullptr;
+xmlReallocFunc base_realloc = nullptr;
+xmlStrdupFunc base_strdup = nullptr;
+
+template <class T>
+T* counted(T* p) {
+    if (p == nullptr) ++t_allocation_failures;
+    return p;
+}
+void* counted_malloc(std::size_t n) { return counted(base_malloc(n)); }
+void* counted_malloc_atomic(std::size_t n) { return counted(base_malloc_atomic(n)); }
+void* counted_realloc(void* p, std::size_t n) { return counted(base_realloc(p, n)); }
+char* counted_strdup(const char* s) { return counted(base_strdup(s)); }
+
 void init_libxml() {
     static std::once_flag once;
     std::call_once(once, [] {
+        // Before xmlInitParser, which allocates with the hooks it finds.
+        xmlGcMemGet(&base_free, &base_malloc, &base_malloc_atomic, &base_realloc, &base_strdup);
+        xmlGcMemSetup(base_free, &counted_malloc, &counted_malloc_atomic, &counted_realloc, &counted_strdup);
         xmlInitParser();
         xmlSchemaInitTypes();  // lazily and racily initialised by 2.9.14 otherwise
         xmlCatalogSetDefaults(XML_CATA_ALLOW_NONE);
@@ -77,10 +101,16 @@ xmlSchemaPtr schema_for(std::string_view xsd, std::string* error) {
     }
     std::string message;
     xmlSchemaPtr schema = nullptr;
+    const unsigned long failures = libxml_allocation_failures();
     if (xmlSchemaParserCtxtPtr pc = xmlSchemaNewMemParserCtxt(xsd.data(), static_cast<int>(xsd.size()))) {
         xmlSchemaSetParserStructuredErrors(pc, &collect_schema_error, &message);
         schema = xmlSchemaParse(pc);
         xmlSchemaFreeParserCtxt(pc);
+    }
+    if (libxml_allocation_failures() != failures) {  // a schema built after one may be incomplete
+        xmlSchemaFree(schema);
+        schema = nullptr;
+        message = "out of memory in libxml2";
     }
     if (schema == nullptr && message.empty()) message = "xmlSchemaParse failed";
     while (!message.empty() && message.back() == '\n') message.pop_back();
@@ -200,6 +230,8 @@ bool read_all(int fd, std::size_t cap, std::string& out, int& err) {
 }
 
 }  // namespace
+
+unsigned long libxml_allocation_failures() { return t_allocation_failures; }
 
 bool initialize(const LoadOptions& options, diag::DiagnosticSink& sink) {
     std::string error;

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <exception>
 #include <string>
 #include <utility>
 #include <vector>
@@ -377,18 +378,35 @@ public:
     std::optional<Document> run(xmlSchemaPtr schema);
 
 private:
+    // No exception may unwind through libxml2 (C, and its parser would be
+    // left half-way, never freed, with its error handler still pointing
+    // here): the callbacks keep the first one (std::bad_alloc, mostly), stop
+    // the parse, and run() rethrows it once libxml2's state is freed.
+    template <class Fn>
+    static void guarded(void* ud, Fn&& fn) {
+        auto* r = static_cast<Reader*>(ud);
+        if (r->failure_) return;
+        try {
+            fn(*r);
+        } catch (...) {
+            r->failure_ = std::current_exception();
+            r->stop();
+        }
+    }
     static void on_start(void* ud, const xmlChar* local, const xmlChar* prefix, const xmlChar* uri,
                          int, const xmlChar**, int nb_attributes, int,
                          const xmlChar** attributes) {
-        static_cast<Reader*>(ud)->start(local, prefix, uri, nb_attributes, attributes);
+        guarded(ud, [&](Reader& r) { r.start(local, prefix, uri, nb_attributes, attributes); });
     }
     static void on_end(void* ud, const xmlChar*, const xmlChar*, const xmlChar*) {
-        static_cast<Reader*>(ud)->end();
+        guarded(ud, [](Reader& r) { r.end(); });
     }
     static void on_doctype(void* ud, const xmlChar*, const xmlChar*, const xmlChar*) {
-        static_cast<Reader*>(ud)->doctype();
+        guarded(ud, [](Reader& r) { r.doctype(); });
     }
-    static void on_error(void* ud, xmlErrorPtr e) { static_cast<Reader*>(ud)->error(e); }
+    static void on_error(void* ud, xmlErrorPtr e) {
+        guarded(ud, [e](Reader& r) { r.error(e); });
+    }
     static void on_generic_error(void*, const char*, ...) {}
 
     Offset consumed() const {
@@ -405,7 +423,7 @@ private:
     void error(xmlErrorPtr e);
     void stop() {
         stopped_ = true;
-        xmlStopParser(ctxt_);
+        if (ctxt_ != nullptr) xmlStopParser(ctxt_);
     }
 
     void scan_tag(Offset lt, Offset gt, int nb_attributes, const xmlChar** attributes);
@@ -426,6 +444,7 @@ private:
     bool saw_root_ = false;
     bool stopped_ = false;
     bool malformed_reported_ = false;
+    std::exception_ptr failure_;  // thrown inside a callback; rethrown by run()
 
     // For locating schema errors, which libxml2 raises right after our
     // start/end callbacks for the element they are about.
@@ -684,6 +703,7 @@ void Reader::doctype() {
 
 void Reader::error(xmlErrorPtr e) {
     if (e == nullptr || e->level < XML_ERR_ERROR) return;
+    if (e->code == XML_ERR_NO_MEMORY) return;  // run() reports it, from the allocation hooks' count
     std::string message = e->message != nullptr ? e->message : "error";
     while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
 
@@ -726,24 +746,34 @@ std::optional<Document> Reader::run(xmlSchemaPtr schema) {
 
     xmlSAXHandlerPtr sax_ptr = &sax;
     void* user = this;
+    const unsigned long allocation_failures = libxml_allocation_failures();
+    // The error handlers are per thread in libxml2's threaded builds. They are
+    // set first, so that even the validator's set-up reports to this reader.
+    xmlSetStructuredErrorFunc(this, &Reader::on_error);
+    xmlSetGenericErrorFunc(nullptr, &Reader::on_generic_error);
+    // What fails outside the callbacks is reported only once libxml2's state
+    // is freed: reporting allocates, and may throw.
+    const char* internal = nullptr;
+    bool not_well_formed = false;
+    bool ok = false;
     xmlSchemaValidCtxtPtr vctxt = nullptr;
     xmlSchemaSAXPlugPtr plug = nullptr;
     if (schema != nullptr) {
         vctxt = xmlSchemaNewValidCtxt(schema);
         if (vctxt == nullptr) {
-            sink_.report(Code::INTERNAL_ERROR, Location::file(source_), {"cannot create a schema validator"});
-            return std::nullopt;
+            internal = "cannot create a schema validator";
+        } else {
+            xmlSchemaSetValidStructuredErrors(vctxt, &Reader::on_error, this);
+            plug = xmlSchemaSAXPlug(vctxt, &sax_ptr, &user);
+            // Without the plug the parse would run unvalidated: never "valid".
+            if (plug == nullptr) internal = "cannot plug the schema validator into the parser";
         }
-        xmlSchemaSetValidStructuredErrors(vctxt, &Reader::on_error, this);
-        plug = xmlSchemaSAXPlug(vctxt, &sax_ptr, &user);
     }
-    // The error handlers are per thread in libxml2's threaded builds.
-    xmlSetStructuredErrorFunc(this, &Reader::on_error);
-    xmlSetGenericErrorFunc(nullptr, &Reader::on_generic_error);
-
-    ctxt_ = xmlCreatePushParserCtxt(sax_ptr, user, nullptr, 0, nullptr);
-    bool ok = ctxt_ != nullptr;
-    if (ok) {
+    if (internal == nullptr) {
+        ctxt_ = xmlCreatePushParserCtxt(sax_ptr, user, nullptr, 0, nullptr);
+        if (ctxt_ == nullptr) internal = "cannot create an XML parser";
+    }
+    if (ctxt_ != nullptr) {
         xmlCtxtUseOptions(ctxt_, XML_PARSE_NONET | XML_PARSE_BIG_LINES);
         // Feed the push parser in chunks: given everything at once it looks
         // ahead over the whole input and refuses inputs above 10 MB ("Huge
@@ -758,24 +788,26 @@ std::optional<Document> Reader::run(xmlSchemaPtr schema) {
         xmlParseChunk(ctxt_, nullptr, 0, 1);
         // A stopped parse still looks well-formed (errNo 111): judge by our flags.
         ok = !stopped_ && ctxt_->wellFormed != 0 && ctxt_->errNo == 0 && saw_root_;
-        if (!ok && !stopped_ && !malformed_reported_) {
-            sink_.report(Code::XML_MALFORMED, Location::file(source_), {"the document is not well-formed"});
-        }
+        not_well_formed = !ok && !stopped_ && !malformed_reported_;
         xmlFreeParserCtxt(ctxt_);
         ctxt_ = nullptr;
-    } else {
-        sink_.report(Code::INTERNAL_ERROR, Location::file(source_), {"cannot create an XML parser"});
-    }
-    if (vctxt != nullptr) {
         // -1 is an internal error in the validator: never a "valid" verdict.
-        if (ok && xmlSchemaIsValid(vctxt) < 0) {
-            sink_.report(Code::INTERNAL_ERROR, Location::file(source_), {"schema validation failed"});
-            ok = false;
-        }
-        xmlSchemaSAXUnplug(plug);
-        xmlSchemaFreeValidCtxt(vctxt);
+        if (ok && vctxt != nullptr && xmlSchemaIsValid(vctxt) < 0) internal = "schema validation failed";
     }
+    if (plug != nullptr) xmlSchemaSAXUnplug(plug);
+    if (vctxt != nullptr) xmlSchemaFreeValidCtxt(vctxt);
     xmlSetStructuredErrorFunc(nullptr, nullptr);
+    if (failure_) std::rethrow_exception(failure_);
+    // libxml2 2.9.14 carries on after some failed allocations as if nothing
+    // had happened (reliability.md §1.5): after any, nothing it said counts.
+    if (libxml_allocation_failures() != allocation_failures) internal = "out of memory in libxml2";
+    if (internal != nullptr) {
+        sink_.report(Code::INTERNAL_ERROR, Location::file(source_), {internal});
+        return std::nullopt;
+    }
+    if (not_well_formed) {
+        sink_.report(Code::XML_MALFORMED, Location::file(source_), {"the document is not well-formed"});
+    }
     if (!ok) return std::nullopt;
     return std::move(doc_);
 }

@@ -15,6 +15,10 @@ struct _xmlSchema;
 
 namespace hsfanim::model {
 
+/// How many of libxml2's allocations have failed on this thread so far
+/// (load.cpp routes them all through counting hooks before libxml2 starts).
+[[nodiscard]] unsigned long libxml_allocation_failures();
+
 /// Parses `source` (already size-checked, encoding-checked UTF-8) with
 /// `schema` (may be null: no XSD pass). Returns the model when the input is
 /// well-formed and the parse was not stopped.

@@ -1,0 +1,33 @@
+// An allocator that fails on request, for the out-of-memory test
+// (oom_sweep.cpp, reliability.md §7 A.12): failing_allocator.cpp replaces the
+// global operator new / new[] (every variant: throwing, nothrow, aligned) and
+// installs libxml2's allocation hooks. Once armed with N and a kind, the N-th
+// allocation of that kind fails: operator new throws std::bad_alloc (the
+// nothrow forms return null), a libxml2 hook returns NULL. Only that one
+// allocation fails ("fail once").
+//
+// Not thread-safe: the test runs everything on one thread.
+#pragma once
+
+namespace oom {
+
+/// Routes libxml2's allocations through the counting hooks. Call before
+/// libxml2 is initialised (xmlGcMemSetup must come before xmlInitParser,
+/// which model::initialize calls).
+void install_libxml_hooks();
+
+enum class Kind { operator_new, libxml };
+
+/// Starts counting allocations of `kind`; the `n`-th one from now fails
+/// (n >= 1), or none when n == 0.
+void arm(Kind kind, long n);
+
+struct Count {
+    long allocations = 0;  // of the armed kind, made while armed, the failed one included
+    bool failed = false;   // the n-th was reached and failed
+};
+
+/// Stops counting; tells what happened since arm().
+Count disarm();
+
+}  // namespace oom
