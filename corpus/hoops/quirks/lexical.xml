@@ -7,6 +7,6 @@
   </Animation>
   <Sensor Name="grab" Active="1">
     <Condition Target="SPATH:MODEL/pen/cap" Invert="0" Event="ONLCLICK"/>
-    <Action Target="ANIM:pull" Type="CONTINUE"/>
+    <Action Target="ANIM:pull" Type="RESTART"/>
   </Sensor>
 </Animdef>

@@ -16,14 +16,20 @@
 //       §4.2, §6.9; DECISIONS §3.4).
 //   R9  ACTIVATE of an animation becomes RESTART, a delay in Value moving
 //       to Delay (MIGRATE_ACTIVATE_RESTART, §8.3; DECISIONS §5.7).
+//   R9b CONTINUE of a top-level animation that is active by default becomes
+//       RESTART: HOOPS restarts it (MIGRATE_CONTINUE_RESTART, §8.3).
 //   R10 ONANINIMRUNNING becomes ONANIMRUNNING (MIGRATE_EVENT_SPELLING, §8.2).
 //   R11 an Animation with InstanceOf is kept, noted, and its subtree left
 //       as written apart from R1-R3: HOOPS never reads it (§3.4 [Q]).
+//   R12 a number of a key or timeline entry (not of a modifier group such
+//       as [t T C B]) that starts with '+' or '.' is written as HOOPS reads
+//       it, without them: '.5' is 5, '+1' is 1 (MIGRATE_INTEGER_VALUE, §1.4).
 // Refused (HOOPS_SYNTAX): a second top-level element, list items in a known
 // element that holds none, and a bracketed key without a number, on which
 // HOOPS's reader loops forever (§4).
 // Not changed: unknown elements and attributes (HOOPS skips them; lint
-// reports them), comments (not kept), CONTINUE, m = k*n key counts, and
+// reports them), comments (not kept), CONTINUE of a dormant animation
+// (HOOPS restarts it once an ACTIVATE has run on it), m = k*n key counts, and
 // targets that the format would inherit and HOOPS does not.
 #include "rewrite.h"
 
@@ -99,6 +105,14 @@ public:
             return fail(doc_.roots[1].at, "a second top-level element '<" + doc_.roots[1].name +
                                               ">': XML has one root element; enclose both in one Animdef");
         }
+        for (const Element& root : doc_.roots) {
+            for (const Element& c : root.children) {
+                if (c.name != "Animation") continue;
+                const Attribute* name = c.attribute("Name");
+                const Attribute* active = c.attribute("Active");
+                if (name != nullptr) active_by_default_.emplace(name->value, active == nullptr || c_atoi(active->value) > 0);
+            }
+        }
         for (Element& root : doc_.roots) {
             if (!element(root, "/" + root.name, nullptr, 0, false)) return false;
         }
@@ -122,11 +136,15 @@ private:
     void animation(Element& e, const std::string& path, const Element* parent, long long parent_loop);
     void pivot(Element& e, const std::string& path);
     void quaternion_keys(Element& e, const std::string& path);
+    void leading_signs(Element& e, const std::string& path);
     void action(Element& e, const std::string& path);
     bool keys_have_numbers(const Element& e);
 
     DialectDocument& doc_;
     diag::DiagnosticSink& sink_;
+    // Top-level animations by Name (the first of a name, as HOOPS finds
+    // them): whether each is active by default (R9b).
+    std::unordered_map<std::string, bool> active_by_default_;
 };
 
 void Rewriter::deduplicate(Element& e, const std::string& path) {
@@ -305,12 +323,60 @@ void Rewriter::quaternion_keys(Element& e, const std::string& path) {
     }
 }
 
+// R12: HOOPS's item tokenizer starts a number at a digit or '-' and skips
+// any '+' or '.' before it (§1.4); the format reads '.5' as 0.5. Only the
+// numeric lists: string keys are quoted, and a quoted '.' is text.
+void Rewriter::leading_signs(Element& e, const std::string& path) {
+    static constexpr std::array<std::string_view, 8> kNumeric = {
+        "Timeline",          "PosInterpolator",   "QuatRotInterpolator", "MatrixInterpolator",
+        "ColorInterpolator", "AxisRotInterpolator", "ScaleInterpolator", "TrailInterpolator",
+    };
+    if (!one_of(e.name, kNumeric)) return;
+    for (Item& it : e.items) {
+        std::string& t = it.text;  // as written until here (R8, which adds to it, comes after)
+        std::size_t removed = 0;
+        int depth = 0;  // numbers inside modifier groups ([t .5 0 0]) are not read so (lint's U11 agrees)
+        for (std::size_t i = 0; i < t.size();) {
+            if (t[i] == ' ' || t[i] == '[' || t[i] == ']') {
+                depth += t[i] == '[' ? 1 : t[i] == ']' ? -1 : 0;
+                ++i;
+                continue;
+            }
+            if (depth > 1) {
+                ++i;
+                continue;
+            }
+            std::size_t end = i;
+            while (end < t.size() && t[end] != ' ' && t[end] != '[' && t[end] != ']') ++end;
+            std::size_t digit = i;
+            while (digit < end && (t[digit] == '+' || t[digit] == '.')) ++digit;
+            if (digit > i && digit < end && ((t[digit] >= '0' && t[digit] <= '9') || t[digit] == '-')) {
+                const std::string written = t.substr(i, end - i);
+                const std::size_t skipped = digit - i;
+                t.erase(i, skipped);
+                end -= skipped;
+                note(Code::MIGRATE_INTEGER_VALUE, it.at + static_cast<Offset>(i + removed),
+                     {"the number", written, t.substr(i, end - i)}, path);
+                removed += skipped;
+            }
+            i = end;
+        }
+    }
+}
+
 void Rewriter::action(Element& e, const std::string& path) {
     Attribute* type = e.attribute("Type");
     const Attribute* target = e.attribute("Target");
-    if (type == nullptr || type->value != "ACTIVATE" || target == nullptr || !target->value.starts_with("ANIM:")) {
+    if (type == nullptr || target == nullptr || !target->value.starts_with("ANIM:")) return;
+    if (type->value == "CONTINUE") {
+        const auto it = active_by_default_.find(target->value.substr(5));
+        if (it != active_by_default_.end() && it->second) {
+            note(Code::MIGRATE_CONTINUE_RESTART, type->value_at, {target->value}, path + "/@Type");
+            type->value = "RESTART";
+        }
         return;
     }
+    if (type->value != "ACTIVATE") return;
     std::string suffix;
     if (const Attribute* value = e.attribute("Value"); value != nullptr) {
         const long long delay = c_atoi(value->value);
@@ -372,6 +438,7 @@ bool Rewriter::element(Element& e, const std::string& path, const Element* paren
             loop = l != nullptr ? c_atoi(l->value) : (parent != nullptr && parent->name == "Animation" ? parent_loop : 0);
         }
         if (e.name == "TargetObject") pivot(e, path);
+        leading_signs(e, path);
         if (e.name == "QuatRotInterpolator") quaternion_keys(e, path);
         if (e.name == "Action") action(e, path);
         if (e.name == "Condition") {

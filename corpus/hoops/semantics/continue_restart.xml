@@ -1,0 +1,16 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<Animdef Name="continue" TicksPerSecond="10" Delay="0">
+  <Animation Target="SPATH:MODEL/slider" Name="slide" Loop="0" Delay="0">
+    <Timeline>0 20</Timeline>
+    <PosInterpolator Name="0">[0.000000 0.000000 0.000000] [10.000000 0.000000 0.000000]</PosInterpolator>
+  </Animation>
+  <Animation Target="SPATH:MODEL/lamp" Name="blink" Active="0" Loop="0" Delay="0">
+    <Timeline>0 10</Timeline>
+    <PosInterpolator Name="0">[0.000000 0.000000 0.000000] [0.000000 1.000000 0.000000]</PosInterpolator>
+  </Animation>
+  <Sensor Name="again" Active="1">
+    <Condition Target="SPATH:MODEL/button" Invert="0" Event="ONLCLICK"/>
+    <Action Target="ANIM:slide" Type="RESTART"/>
+    <Action Target="ANIM:blink" Type="CONTINUE"/>
+  </Sensor>
+</Animdef>
