@@ -21,6 +21,8 @@
 //   R10 ONANINIMRUNNING becomes ONANIMRUNNING (MIGRATE_EVENT_SPELLING, §8.2).
 //   R11 an Animation with InstanceOf is kept, noted, and its subtree left
 //       as written apart from R1-R3: HOOPS never reads it (§3.4 [Q]).
+//   R11b keys beyond the Timeline's entries are dropped: HOOPS pairs key i
+//       with entry i and never reaches them (MIGRATE_EXTRA_KEYS, §5).
 //   R12 a number of a key or timeline entry (not of a modifier group such
 //       as [t T C B]) that starts with '+' or '.' is written as HOOPS reads
 //       it, without them: '.5' is 5, '+1' is 1 (MIGRATE_INTEGER_VALUE, §1.4).
@@ -29,7 +31,7 @@
 // HOOPS's reader loops forever (§4).
 // Not changed: unknown elements and attributes (HOOPS skips them; lint
 // reports them), comments (not kept), CONTINUE of a dormant animation
-// (HOOPS restarts it once an ACTIVATE has run on it), m = k*n key counts, and
+// (HOOPS restarts it once an ACTIVATE has run on it), and
 // targets that the format would inherit and HOOPS does not.
 #include "rewrite.h"
 
@@ -137,6 +139,7 @@ private:
     void pivot(Element& e, const std::string& path);
     void quaternion_keys(Element& e, const std::string& path);
     void leading_signs(Element& e, const std::string& path);
+    void extra_keys(Element& e, const std::string& path, const Element* parent);
     void action(Element& e, const std::string& path);
     bool keys_have_numbers(const Element& e);
 
@@ -323,6 +326,18 @@ void Rewriter::quaternion_keys(Element& e, const std::string& path) {
     }
 }
 
+// R11b: the first keys, one per entry of the parent Animation's Timeline.
+void Rewriter::extra_keys(Element& e, const std::string& path, const Element* parent) {
+    if (e.name == "Timeline" || !one_of(e.name, kListElements) || parent == nullptr || parent->name != "Animation") return;
+    const auto timeline = std::find_if(parent->children.begin(), parent->children.end(),
+                                       [](const Element& c) { return c.name == "Timeline"; });
+    if (timeline == parent->children.end() || timeline->items.empty()) return;
+    const std::size_t n = timeline->items.size();
+    if (e.items.size() <= n) return;
+    note(Code::MIGRATE_EXTRA_KEYS, e.items[n].at, {std::to_string(e.items.size() - n), std::to_string(n)}, path);
+    e.items.resize(n);
+}
+
 // R12: HOOPS's item tokenizer starts a number at a digit or '-' and skips
 // any '+' or '.' before it (§1.4); the format reads '.5' as 0.5. Only the
 // numeric lists: string keys are quoted, and a quoted '.' is text.
@@ -438,6 +453,7 @@ bool Rewriter::element(Element& e, const std::string& path, const Element* paren
             loop = l != nullptr ? c_atoi(l->value) : (parent != nullptr && parent->name == "Animation" ? parent_loop : 0);
         }
         if (e.name == "TargetObject") pivot(e, path);
+        extra_keys(e, path, parent);
         leading_signs(e, path);
         if (e.name == "QuatRotInterpolator") quaternion_keys(e, path);
         if (e.name == "Action") action(e, path);
