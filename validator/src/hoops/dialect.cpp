@@ -69,9 +69,9 @@ std::size_t first_bad_utf8(std::string_view t) {
 char32_t code_point(std::string_view t, std::size_t i, std::size_t& len) {
     const auto c = static_cast<unsigned char>(t[i]);
     len = c < 0x80 ? 1 : (c & 0xE0) == 0xC0 ? 2 : (c & 0xF0) == 0xE0 ? 3 : 4;
-    char32_t cp = len == 1 ? c : c & (0x7F >> len);
+    char32_t cp = len == 1 ? c : c & (0x7FU >> len);
     for (std::size_t k = 1; k < len && i + k < t.size(); ++k) {
-        cp = (cp << 6) | (static_cast<unsigned char>(t[i + k]) & 0x3F);
+        cp = (cp << 6) | (static_cast<unsigned char>(t[i + k]) & 0x3FU);
     }
     return cp;
 }
