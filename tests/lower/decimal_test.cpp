@@ -115,11 +115,13 @@ TEST_CASE("decimal keys: every spelling decodes exactly or stays floats") {
     SUBCASE("many decimals, integers, exponents") {
         for (const int decimals : {0, 1, 3, 5, 6}) {
             const std::vector<std::string> keys = walk(64, decimals, static_cast<std::uint32_t>(7 + decimals), 3.0);
-            const rt::Program p = open(compile(document("ScaleInterpolator", keys, 3), {}).bytes);
+            const Compiled c_p = compile(document("ScaleInterpolator", keys, 3), {});  // the Program reads these bytes in place
+            const rt::Program p = open(c_p.bytes);
             decodes_exactly(p, keys);
         }
         const std::vector<std::string> keys = {"1e3", "2.5e-4", "-7E2", "0.000125", "1500000", "0", "3", "-0.5", "12.25"};
-        const rt::Program p = open(compile(document("ScaleInterpolator", keys, 3), {}).bytes);
+        const Compiled c_p = compile(document("ScaleInterpolator", keys, 3), {});  // the Program reads these bytes in place
+        const rt::Program p = open(c_p.bytes);
         decodes_exactly(p, keys);
     }
     SUBCASE("values a decimal integer cannot hold stay floats") {
@@ -139,7 +141,8 @@ TEST_CASE("decimal keys: every spelling decodes exactly or stays floats") {
     }
     SUBCASE("negative zero stays floats: it would decode as +0") {
         const std::vector<std::string> keys = {"-0", "1", "2", "3", "4", "5", "6", "7", "8"};
-        const rt::Program p = open(compile(document("PosInterpolator", keys, 3), {}).bytes);
+        const Compiled c_p = compile(document("PosInterpolator", keys, 3), {});  // the Program reads these bytes in place
+        const rt::Program p = open(c_p.bytes);
         CHECK(first(p).dec_base() == nullptr);
         decodes_exactly(p, keys);
     }
@@ -164,7 +167,8 @@ TEST_CASE("decimal keys: matrices and quaternions as written") {
     for (int k = 0; k < 12; ++k) {
         for (int i = 0; i < 16; ++i) m.push_back(i % 5 == 0 ? "1" : (i >= 12 && i < 15 ? std::to_string(k) + ".25" : "0"));
     }
-    const rt::Program pm = open(compile(document("MatrixInterpolator", m, 16), {}).bytes);
+    const Compiled c_pm = compile(document("MatrixInterpolator", m, 16), {});  // the Program reads these bytes in place
+    const rt::Program pm = open(c_pm.bytes);
     CHECK(first(pm).dec_base() != nullptr);
     decodes_exactly(pm, m);
 
@@ -173,7 +177,8 @@ TEST_CASE("decimal keys: matrices and quaternions as written") {
         const bool even = k % 2 == 0;
         for (const char* c : {"0", "0", even ? "0.6" : "0.8", even ? "0.8" : "0.6"}) q.emplace_back(c);
     }
-    const rt::Program pq = open(compile(document("QuatRotInterpolator", q, 4), {}).bytes);
+    const Compiled c_pq = compile(document("QuatRotInterpolator", q, 4), {});  // the Program reads these bytes in place
+    const rt::Program pq = open(c_pq.bytes);
     CHECK(first(pq).dec_base() != nullptr);
     decodes_exactly(pq, q);
 }
