@@ -71,4 +71,14 @@ std::optional<std::string> read_events(const std::string& file, const rt::Progra
     return std::nullopt;
 }
 
+const char* component_name(std::uint8_t component) {
+    switch (static_cast<fb::ColorComponent>(component)) {
+        case fb::ColorComponent::Diffuse: return "diffuse";
+        case fb::ColorComponent::Specular: return "specular";
+        case fb::ColorComponent::Transmission: return "transmission";
+        case fb::ColorComponent::All: return "all";
+    }
+    return "?";
+}
+
 }  // namespace hsfanim::tool

@@ -28,6 +28,10 @@ struct InputEventAt {
 /// TargetObject's Name. nullopt when none does.
 [[nodiscard]] std::optional<std::uint32_t> find_target(const rt::Program& p, const std::string& name);
 
+/// A colour component's name in output: "diffuse", "specular",
+/// "transmission", "all" ("?" for a value the schema does not define).
+[[nodiscard]] const char* component_name(std::uint8_t component);
+
 /// Every name find_target accepts, in target order (for "did you mean").
 [[nodiscard]] std::vector<std::string> target_names(const rt::Program& p);
 

@@ -139,15 +139,6 @@ void write(std::ostream& out, const json& j) {
     }
 }
 
-const char* component_name(std::uint8_t c) {
-    switch (static_cast<fb::ColorComponent>(c)) {
-        case fb::ColorComponent::Diffuse: return "diffuse";
-        case fb::ColorComponent::Specular: return "specular";
-        case fb::ColorComponent::Transmission: return "transmission";
-        case fb::ColorComponent::All: return "all";
-    }
-    return "?";
-}
 
 
 // The scene camera that camera targets (reference 6.11) drive.

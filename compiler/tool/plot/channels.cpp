@@ -9,6 +9,7 @@
 
 #include "hsfanim/fb/hsfanim_generated.h"
 #include "hsfanim/rt/player.h"
+#include "input_events.h"
 
 namespace hsfanim::tool::plot {
 namespace {
@@ -186,15 +187,6 @@ void morph_series(Panel& panel, const rt::Program& p, const Trace& trace, std::u
     panel.series.push_back(std::move(s));
 }
 
-const char* component_name(std::uint8_t c) {
-    switch (static_cast<fb::ColorComponent>(c)) {
-        case fb::ColorComponent::Diffuse: return "diffuse";
-        case fb::ColorComponent::Specular: return "specular";
-        case fb::ColorComponent::Transmission: return "transmission";
-        case fb::ColorComponent::All: return "all";
-    }
-    return "?";
-}
 
 void colour_series(Panel& panel, const rt::Program& p, const Trace& trace, const Bucket& b) {
     if (trace.samples.empty()) return;
