@@ -199,8 +199,8 @@ TEST_CASE("format limits: quantized keys are bounded by their decoded range") {
 }
 
 TEST_CASE("format limits: the fuzz_runtime input with huge TCB parameters is refused") {
-    const std::filesystem::path input =
-        std::filesystem::path(__FILE__).parent_path() / "regress/fuzz_runtime/nonfinite-state-huge-tcb";
+    // Relative to the source root, where ctest runs every unit test (hsfanim_add_test).
+    const std::filesystem::path input = "tests/fuzz/regress/fuzz_runtime/nonfinite-state-huge-tcb";
     std::ifstream in(input, std::ios::binary);
     REQUIRE(in);
     std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

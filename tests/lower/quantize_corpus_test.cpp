@@ -30,7 +30,9 @@ namespace fb = hsfanim::fb;
 using namespace quantize_test;  // compile, open, quantizing, rotation_degrees; rt, lower
 
 std::vector<fs::path> corpus_cases() {
-    const fs::path root = fs::path(__FILE__).parent_path() / ".." / ".." / "corpus" / "valid";
+    // Relative to the source root, where ctest runs every unit test
+    // (hsfanim_add_test); __FILE__ is relative too under ccache's base_dir.
+    const fs::path root = fs::path("corpus") / "valid";
     std::vector<fs::path> out;
     for (const auto& e : fs::recursive_directory_iterator(root)) {
         if (e.is_regular_file() && e.path().extension() == ".xml") out.push_back(e.path());
