@@ -9,7 +9,8 @@
 #   hsfanim_fuzz_target(fuzz_compile LIBS hsfanim::lower SEEDS ${xml_seeds})
 
 set(HSFANIM_FUZZ_DICT ${CMAKE_CURRENT_SOURCE_DIR}/hsfanim.dict)
-set(HSFANIM_FUZZ_REGRESS ${CMAKE_CURRENT_SOURCE_DIR}/regress)
+# Past crashers: corpus/regress/<target>/, one named file each (its README).
+set(HSFANIM_FUZZ_REGRESS ${PROJECT_SOURCE_DIR}/corpus/regress)
 # libFuzzer's engine flag; AFL++ takes the same one through afl-clang-fast++.
 set(HSFANIM_FUZZ_ENGINE_FLAGS "-fsanitize=fuzzer" CACHE STRING "Link flags of the fuzzing engine")
 # Builds every target: `cmake --build --preset fuzz` builds only this.
@@ -17,7 +18,7 @@ add_custom_target(fuzz-targets)
 
 # hsfanim_fuzz_target(NAME [LIBS lib...] [SEEDS dir-or-file...] [SUFFIX .ext])
 # SEEDS are replayed (from directories, only files ending in SUFFIX, default
-# .xml); regress/<NAME>/ always is.
+# .xml); corpus/regress/<NAME>/ always is.
 function(hsfanim_fuzz_target name)
   cmake_parse_arguments(F "" "SUFFIX" "LIBS;SEEDS" ${ARGN})
   if(NOT F_SUFFIX)
@@ -54,9 +55,11 @@ set(xml_seeds ${PROJECT_SOURCE_DIR}/corpus/valid ${PROJECT_SOURCE_DIR}/corpus/in
 hsfanim_fuzz_target(fuzz_lint LIBS hsfanim::check nlohmann_json::nlohmann_json SEEDS ${xml_seeds})
 hsfanim_fuzz_target(fuzz_item_parser LIBS hsfanim::model SEEDS ${xml_seeds})
 hsfanim_fuzz_target(fuzz_compile LIBS hsfanim::lower hsfanim::rt SEEDS ${xml_seeds})
-# The frozen binaries are its seeds; the regress/ directory holds past crashers.
+# The frozen binaries are its seeds; corpus/regress/fuzz_runtime/ holds past crashers.
 hsfanim_fuzz_target(fuzz_runtime LIBS hsfanim::rt SEEDS ${PROJECT_SOURCE_DIR}/corpus/binary SUFFIX .hsfa)
 hsfanim_fuzz_target(fuzz_migrate LIBS hsfanim::hoops hsfanim::model SEEDS ${PROJECT_SOURCE_DIR}/corpus/hoops SUFFIX .hoops)
+# Structure-aware: its inputs are choices, not XML; corpus/regress/fuzz_roundtrip/ holds its seeds.
+hsfanim_fuzz_target(fuzz_roundtrip LIBS hsfanim::lower hsfanim::rt)
 
 # The list of targets, for .ci/fuzz-smoke: one name per line.
 get_property(targets GLOBAL PROPERTY HSFANIM_FUZZ_TARGETS)

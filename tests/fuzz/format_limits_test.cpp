@@ -1,4 +1,4 @@
-// The format's limits behind three fuzz findings (tests/fuzz/regress/):
+// The format's limits behind three fuzz findings (corpus/regress/):
 // what the checker refuses, lowering refuses and runtime-min refuses must be
 // the same, from hsfanim/check/limits.h and its mirror in hsfanim/rt/program.h.
 //   - fuzz_compile loop-above-2-31: a Loop in [2^31, 2^32) linted clean,
@@ -199,8 +199,8 @@ TEST_CASE("format limits: quantized keys are bounded by their decoded range") {
 }
 
 TEST_CASE("format limits: the fuzz_runtime input with huge TCB parameters is refused") {
-    const std::filesystem::path input =
-        std::filesystem::path(__FILE__).parent_path() / "regress/fuzz_runtime/nonfinite-state-huge-tcb";
+    const std::filesystem::path root = std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
+    const std::filesystem::path input = root / "corpus/regress/fuzz_runtime/nonfinite-state-huge-tcb";
     std::ifstream in(input, std::ios::binary);
     REQUIRE(in);
     std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -1,0 +1,189 @@
+// Fuzz target, structure-aware (reliability.md §7 C.1): the bytes choose a
+// valid document (roundtrip_generate.h: timelines, position, scale and
+// quaternion interpolators with linear, discrete, TCB and spline keys, n or
+// 2 n keys per timeline, nesting, targets by path or TargetObject), which is
+// written as XML (roundtrip_xml.h), linted and compiled in memory through
+// the public APIs (model::load, check::check, lower::lower, exact or
+// quantized as the first byte says), opened in runtime-min and played
+// (Player::seek). Invariants, each a trap:
+//   - the document lints without errors and lowers (it is valid by construction);
+//   - the binary opens, and every target the model names is in it;
+//   - at every key tick, half-way between keys, at a fuzzer-chosen fraction
+//     of every segment and after the end, each channel's state equals what
+//     the model fixes (roundtrip_model.h: keys, linear and SLERP segments,
+//     discrete holds) within float tolerance (plus the quantization bound),
+//     and channels no animation drives keep their defaults.
+// Nested animations are compared only while every ancestor still runs.
+// FUZZ_ROUNDTRIP_PRINT=1 in the environment prints each input's document.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fuzz_check.h"
+#include "hsfanim/check/check.h"
+#include "hsfanim/check/resolve.h"
+#include "hsfanim/diag/render.h"
+#include "hsfanim/lower/lower.h"
+#include "hsfanim/model/load.h"
+#include "hsfanim/rt/player.h"
+#include "hsfanim/rt/program.h"
+#include "roundtrip_generate.h"
+#include "roundtrip_model.h"
+#include "roundtrip_xml.h"
+
+namespace {
+
+namespace rt = hsfanim::rt;
+namespace rtp = hsfanim::fuzz::roundtrip;
+
+struct Sampled {
+    const rtp::Animation* animation;
+    double until;  // compared at ticks <= until: the end of its ancestors
+};
+
+void flatten(const rtp::Animation& a, double until, std::vector<Sampled>& out) {
+    double end = 0;
+    for (const rtp::Track& t : a.tracks) end = std::max(end, rtp::track_end(a, t));
+    out.push_back({&a, until});
+    for (const rtp::Animation& child : a.children) flatten(child, std::min(until, end), out);
+}
+
+[[noreturn]] void mismatch(const std::string& xml, const rtp::Animation& a, const rtp::Track& t, double tick,
+                           const double* want, const double* got) {
+    std::fprintf(stderr,
+                 "fuzz_roundtrip: %s, channel %d at tick %g: expected [%g %g %g %g], the runtime has [%g %g %g "
+                 "%g]\n--- document:\n%s",
+                 a.name.c_str(), static_cast<int>(t.channel), tick, want[0], want[1], want[2], want[3], got[0],
+                 got[1], got[2], got[3], xml.c_str());
+    HSFANIM_FUZZ_CHECK(!"sampled value differs from the model");
+}
+
+// Position and scale: within 1e-4 of the magnitude, plus the quantization bound.
+bool close3(const double* want, const double* got, double bound) {
+    for (int i = 0; i < 3; ++i)
+        if (!(std::fabs(want[i] - got[i]) <= 1e-4 * (1 + std::fabs(want[i])) + bound)) return false;
+    return true;
+}
+
+// Rotation: the angle between the two (q and -q are the same rotation).
+bool close_rotation(const double* want, const double* got, double bound_degrees) {
+    double dot = 0;
+    for (int i = 0; i < 4; ++i) dot += want[i] * got[i];
+    const double angle = 2 * std::acos(std::min(1.0, std::fabs(dot))) * 180 / 3.14159265358979323846;
+    return angle <= 0.05 + bound_degrees;
+}
+
+void compare(const std::string& xml, const rtp::Animation& a, const rt::TargetState& s, double tick,
+             double bound) {
+    bool driven[3] = {false, false, false};
+    for (const rtp::Track& t : a.tracks) {
+        driven[static_cast<int>(t.channel)] = true;
+        const auto want = rtp::expected(a, t, tick);
+        if (!want) continue;
+        double got[4] = {0, 0, 0, 0};
+        bool ok = false;
+        if (t.channel == rtp::Channel::rotation) {
+            got[0] = s.rotation.x, got[1] = s.rotation.y, got[2] = s.rotation.z, got[3] = s.rotation.w;
+            ok = close_rotation(want->v, got, bound);
+        } else {
+            const rt::Vec3& v = t.channel == rtp::Channel::position ? s.translation : s.scale;
+            got[0] = v.x, got[1] = v.y, got[2] = v.z;
+            ok = close3(want->v, got, bound);
+        }
+        if (!ok) mismatch(xml, a, t, tick, want->v, got);
+    }
+    const double identity[4] = {0, 0, 0, 1}, zero[3] = {0, 0, 0}, one[3] = {1, 1, 1};
+    const double translation[3] = {s.translation.x, s.translation.y, s.translation.z};
+    const double scale[3] = {s.scale.x, s.scale.y, s.scale.z};
+    const double rotation[4] = {s.rotation.x, s.rotation.y, s.rotation.z, s.rotation.w};
+    HSFANIM_FUZZ_CHECK(driven[0] || close3(zero, translation, 0));
+    HSFANIM_FUZZ_CHECK(driven[1] || close3(one, scale, 0));
+    HSFANIM_FUZZ_CHECK(driven[2] || close_rotation(identity, rotation, 0));
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    if (size == 0) return 0;
+    // The first byte: exact keys, or quantized within one of three bounds.
+    static const double bounds[] = {0, 0, 0.001, 0.01, 0.1};
+    const double bound = bounds[data[0] % 5];
+    const rtp::Document doc = rtp::generate(data + 1, size - 1);
+    const std::string xml = rtp::write_xml(doc);
+    // To see what an input stands for: FUZZ_ROUNDTRIP_PRINT=1 fuzz_roundtrip INPUT
+    if (std::getenv("FUZZ_ROUNDTRIP_PRINT") != nullptr) std::fputs(xml.c_str(), stdout);
+
+    hsfanim::diag::DiagnosticSink sink;
+    const auto model = hsfanim::model::load(xml, "roundtrip.xml", hsfanim::model::LoadOptions{}, sink);
+    if (model) (void)hsfanim::check::check(*model, hsfanim::check::CheckOptions{}, sink);
+    if (!model || sink.has_errors()) {
+        std::ostringstream text;
+        for (const hsfanim::diag::Diagnostic& d : sink.diagnostics())
+            hsfanim::diag::render_text(text, d, {.color = false, .show_source = false});
+        std::fprintf(stderr, "fuzz_roundtrip: a generated document does not lint:\n%s--- diagnostics:\n%s",
+                     xml.c_str(), text.str().c_str());
+        HSFANIM_FUZZ_CHECK(!"generated document lints");
+    }
+    hsfanim::lower::LowerOptions options;
+    if (bound > 0) {
+        options.quantize.enabled = true;
+        options.quantize.max_error = bound;
+    }
+    const auto binary = hsfanim::lower::lower(*model, hsfanim::check::resolve(*model), options, sink);
+    HSFANIM_FUZZ_CHECK(binary.has_value());
+    rt::Error error;
+    const auto program = rt::Program::open(binary->data(), binary->size(), &error);
+    if (!program) std::fprintf(stderr, "fuzz_roundtrip: the runtime refuses the binary: %s\n", error.message);
+    HSFANIM_FUZZ_CHECK(program.has_value());
+
+    std::map<std::string, std::uint32_t> index;  // target path -> the Program's target
+    for (std::uint32_t t = 0; t < program->target_count(); ++t) {
+        char path[256];
+        const std::size_t n = program->target_path(t, path, sizeof path);
+        index[std::string(path, std::min(n, sizeof path - 1))] = t;
+    }
+    std::vector<Sampled> animations;
+    for (const rtp::Animation& a : doc.animations) flatten(a, 1e300, animations);
+
+    // The ticks: every key, half-way between keys, a chosen fraction of each segment, after the end.
+    std::vector<double> ticks;
+    double last = 0;
+    std::size_t choice = 0;
+    for (const Sampled& s : animations) {
+        for (const rtp::Track& t : s.animation->tracks) {
+            for (std::size_t j = 0; j < t.keys.size(); ++j) {
+                const double at = rtp::key_tick(s.animation->timeline, t.keys.size(), j);
+                ticks.push_back(at);
+                last = std::max(last, at);
+                if (j + 1 == t.keys.size()) continue;
+                const double next = rtp::key_tick(s.animation->timeline, t.keys.size(), j + 1);
+                ticks.push_back((at + next) / 2);
+                const double u = data[choice++ % size] / 256.0;
+                ticks.push_back(at + u * (next - at));
+            }
+        }
+    }
+    ticks.push_back(last + 7);
+    std::sort(ticks.begin(), ticks.end());
+    ticks.erase(std::unique(ticks.begin(), ticks.end()), ticks.end());
+
+    auto player = rt::Player::create(*program);
+    HSFANIM_FUZZ_CHECK(player.has_value());
+    for (const double tick : ticks) {
+        player->seek(tick);
+        for (const Sampled& s : animations) {
+            if (tick > s.until) continue;
+            const auto it = index.find(doc.targets[s.animation->target]);
+            HSFANIM_FUZZ_CHECK(it != index.end());
+            compare(xml, *s.animation, player->target(it->second), tick, bound);
+        }
+    }
+    return 0;
+}
