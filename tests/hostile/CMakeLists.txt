@@ -46,7 +46,7 @@ endif()
 
 # Out of memory fails closed (reliability.md §7 A.12): lint and compile in
 # process, through the tool's own subcommands, with the N-th allocation of
-# operator new or libxml2 failing, for every N. Its own executable: it
+# operator new or libxml2 failing, for every N, once and from N on. Its own executable: it
 # replaces the global operator new. Small files only: each needs a few
 # hundred runs per command (oom_sweep.cpp has the counts).
 add_executable(hostile_oom oom_sweep.cpp failing_allocator.cpp

@@ -15,14 +15,17 @@ namespace {
 bool armed = false;
 Kind armed_kind = Kind::operator_new;
 long fail_at = 0;  // 1-based index of the allocation to fail; 0: none
+Mode armed_mode = Mode::once;
 Count count;
 
 // Counts one allocation; true when it is the one to fail.
 bool should_fail(Kind kind) {
     if (!armed || kind != armed_kind) return false;
     ++count.allocations;
-    if (fail_at == 0 || count.allocations != fail_at) return false;
+    if (fail_at == 0 || count.allocations < fail_at) return false;
+    if (armed_mode == Mode::once && count.allocations != fail_at) return false;
     count.failed = true;
+    ++count.failures;
     return true;
 }
 
@@ -39,18 +42,42 @@ void* allocate_or_throw(std::size_t n, std::size_t align) {
     return p;
 }
 
-void* xml_malloc(std::size_t n) { return should_fail(Kind::libxml) ? nullptr : std::malloc(n); }
-void* xml_realloc(void* p, std::size_t n) { return should_fail(Kind::libxml) ? nullptr : std::realloc(p, n); }
-char* xml_strdup(const char* s) { return should_fail(Kind::libxml) ? nullptr : ::strdup(s); }
-void xml_free(void* p) { std::free(p); }
+volatile int hook_depth = 0;  // read by a signal handler
+
+struct InHook {
+    InHook() { hook_depth = hook_depth + 1; }
+    ~InHook() { hook_depth = hook_depth - 1; }
+    InHook(const InHook&) = delete;
+    InHook& operator=(const InHook&) = delete;
+};
+
+void* xml_malloc(std::size_t n) {
+    const InHook in;
+    return should_fail(Kind::libxml) ? nullptr : std::malloc(n);
+}
+void* xml_realloc(void* p, std::size_t n) {
+    const InHook in;
+    return should_fail(Kind::libxml) ? nullptr : std::realloc(p, n);
+}
+char* xml_strdup(const char* s) {
+    const InHook in;
+    return should_fail(Kind::libxml) ? nullptr : ::strdup(s);
+}
+void xml_free(void* p) {
+    const InHook in;
+    std::free(p);
+}
 
 }  // namespace
 
+bool in_libxml_hook() { return hook_depth > 0; }
+
 void install_libxml_hooks() { xmlGcMemSetup(xml_free, xml_malloc, xml_malloc, xml_realloc, xml_strdup); }
 
-void arm(Kind kind, long n) {
+void arm(Kind kind, long n, Mode mode) {
     count = Count{};
     armed_kind = kind;
+    armed_mode = mode;
     fail_at = n;
     armed = true;
 }

@@ -3,8 +3,9 @@
 // run_lint / run_compile (front end, atomic output and all) and main's
 // exception handling, once for every allocation they make: run N fails the
 // N-th allocation (failing_allocator.h), for N = 1, 2, ... until a run
-// completes with no failure injected. That loop runs twice per command and
-// file: over operator new (our code, the standard library, fmt), in this
+// completes with no failure injected, once failing the N-th allocation only
+// ("fail once") and once every allocation from the N-th on ("fail from N
+// on"). Those loops run twice per command and file: over operator new (our code, the standard library, fmt), in this
 // process, so that LeakSanitizer sees every run of the sanitizer build; and
 // over libxml2's allocations, each run in a child process, because libxml2
 // 2.9.14 itself crashes after some failed allocations (reliability.md §1.5).
@@ -14,16 +15,20 @@
 // INTERNAL_ERROR diagnostic, no output file and no temporary file left; and
 // after a failed libxml2 allocation, never exit 0 (2.9.14 sometimes carries
 // on silently). No crash is allowed, except a SIGSEGV/SIGBUS whose faulting
-// instruction is inside libxml2: those are upstream bugs, printed, counted
-// and not gated (the design's rule for them).
+// instruction is inside libxml2, or inside libc called from libxml2 (its
+// xmlSchemaFreeValidCtxt frees a garbage pointer once allocations keep
+// failing): those are upstream bugs, printed, counted and not gated (the
+// design's rule for them).
 //
 //   hostile_oom WORKDIR FILE.xml ...
 //
 // Runs per file and command (Debug, libxml2 2.9.14): each of the four files
 // in CMakeLists.txt (0.4-1 KB) needs 100-160 N over operator new for lint and
 // 200-300 for compile, and 51-99 N over libxml2, of which 18-23 crash inside
-// libxml2; the whole test runs in about 8 s (about 1 minute under ASan).
+// libxml2 failing once and 13-63 failing from N on; the whole test takes
+// about 17 CPU-seconds (Debug).
 #include <dlfcn.h>
+#include <execinfo.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -51,6 +56,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using Command = int (*)(int, char**);
+
+// Which allocations fail: of which kind, the N-th only or every one from it on.
+struct Fault {
+    oom::Kind kind;
+    oom::Mode mode;
+};
 
 // A loop stops here: far above what a small file needs.
 constexpr long kMaxRuns = 50000;
@@ -106,6 +117,16 @@ int invoke(Command command, int argc, char** argv) {
 // In a child: where a fatal signal struck, written to this pipe.
 int g_crash_pipe = -1;
 
+const char* module_of(const void* pc) {
+    Dl_info info{};
+    return pc != nullptr && ::dladdr(pc, &info) != 0 && info.dli_fname != nullptr ? info.dli_fname : "?";
+}
+
+// "Segmentation fault in /lib/.../libxml2.so.2", or, when the fault is inside
+// the C library (free() of a pointer libxml2 left dangling), "... in
+// libc.so.6 called from libxml2.so.2": the first caller outside libc (and
+// outside our libxml2 allocation hook, when the fault is inside it), found by
+// unwinding from the faulting frame, is the one whose state was bad.
 void on_fatal_signal(int sig, siginfo_t*, void* context) {
     const void* pc = nullptr;
 #if defined(__x86_64__)
@@ -115,15 +136,36 @@ void on_fatal_signal(int sig, siginfo_t*, void* context) {
 #else
     (void)context;
 #endif
-    Dl_info info{};
-    const char* where = pc != nullptr && ::dladdr(pc, &info) != 0 && info.dli_fname != nullptr
-                                ? info.dli_fname
-                                : "?";
+    const char* where = module_of(pc);
+    const char* caller = nullptr;
+    if (std::strstr(where, "/libc.so") != nullptr) {
+        void* frames[64];
+        const int n = ::backtrace(frames, 64);
+        int i = 0;
+        while (i < n && frames[i] != pc) ++i;  // the faulting frame, below the handler's
+        bool hook = oom::in_libxml_hook();
+        for (++i; i < n; ++i) {
+            const char* m = module_of(frames[i]);
+            if (std::strstr(m, "/libc.so") != nullptr) continue;
+            Dl_info self{};
+            if (hook && ::dladdr(reinterpret_cast<const void*>(&on_fatal_signal), &self) != 0 &&
+                std::strcmp(m, self.dli_fname) == 0) {
+                hook = false;  // the hook's own frame (our executable)
+                continue;
+            }
+            caller = m;
+            break;
+        }
+    }
     const char* what = ::strsignal(sig);
     (void)!::write(g_crash_pipe, "C", 1);
     (void)!::write(g_crash_pipe, what, std::strlen(what));
     (void)!::write(g_crash_pipe, " in ", 4);
     (void)!::write(g_crash_pipe, where, std::strlen(where));
+    if (caller != nullptr) {
+        (void)!::write(g_crash_pipe, " called from ", 13);
+        (void)!::write(g_crash_pipe, caller, std::strlen(caller));
+    }
     ::signal(sig, SIG_DFL);
     ::raise(sig);
 }
@@ -135,12 +177,12 @@ public:
     }
 
     // Runs `args` (argv[1] is the subcommand) with the n-th allocation of
-    // `kind` failing (0: none), as main() would; in a child process when
-    // `isolated`.
-    Outcome run(Command command, const std::vector<std::string>& args, oom::Kind kind, long n, bool isolated) {
+    // `f.kind` failing (and with Mode::from every later one; n = 0: none), as
+    // main() would; in a child process when `isolated`.
+    Outcome run(Command command, const std::vector<std::string>& args, Fault f, long n, bool isolated) {
         fs::remove_all(out_dir_);
         fs::create_directories(out_dir_);
-        Outcome o = isolated ? execute_in_child(command, args, kind, n) : execute(command, args, kind, n);
+        Outcome o = isolated ? execute_in_child(command, args, f, n) : execute(command, args, f, n);
         o.out = slurp(work_ / "stdout");
         o.err = slurp(work_ / "stderr");
         for (const fs::directory_entry& e : fs::directory_iterator(out_dir_)) {
@@ -158,7 +200,7 @@ public:
     static constexpr const char* output_name = "out.hsfa";
 
 private:
-    Outcome execute(Command command, const std::vector<std::string>& args, oom::Kind kind, long n) {
+    Outcome execute(Command command, const std::vector<std::string>& args, Fault f, long n) {
         std::vector<std::string> copy = args;
         std::vector<char*> argv;
         for (std::string& a : copy) argv.push_back(a.data());
@@ -169,7 +211,7 @@ private:
         {
             Redirect out(STDOUT_FILENO, work_ / "stdout");
             Redirect err(STDERR_FILENO, work_ / "stderr");
-            oom::arm(kind, n);
+            oom::arm(f.kind, n, f.mode);
             o.status = invoke(command, static_cast<int>(argv.size() - 1), argv.data());
             o.count = oom::disarm();
             std::cout.flush();
@@ -181,7 +223,7 @@ private:
         return o;
     }
 
-    Outcome execute_in_child(Command command, const std::vector<std::string>& args, oom::Kind kind, long n) {
+    Outcome execute_in_child(Command command, const std::vector<std::string>& args, Fault f, long n) {
         int fds[2];
         if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
         std::fflush(stdout);
@@ -195,7 +237,9 @@ private:
             sa.sa_sigaction = &on_fatal_signal;
             sa.sa_flags = SA_SIGINFO;
             for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::sigaction(sig, &sa, nullptr);
-            const Outcome o = execute(command, args, kind, n);
+            void* warm[1];
+            (void)::backtrace(warm, 1);  // loads the unwinder now, not in the handler
+            const Outcome o = execute(command, args, f, n);
             const long report[3] = {o.status, o.count.allocations, o.count.failed ? 1 : 0};
             (void)!::write(fds[1], "R", 1);
             (void)!::write(fds[1], report, sizeof report);
@@ -230,7 +274,11 @@ private:
                   : WIFSIGNALED(wstatus)                   ? std::string(::strsignal(WTERMSIG(wstatus)))
                                                            : "exit " + std::to_string(WEXITSTATUS(wstatus));
         const bool memory_fault = o.crash.starts_with(::strsignal(SIGSEGV)) || o.crash.starts_with(::strsignal(SIGBUS));
-        o.crash_in_libxml = memory_fault && o.crash.find("/libxml2.so") != std::string::npos;
+        // In libxml2, or in libc called from libxml2 (on_fatal_signal).
+        const std::size_t libxml = o.crash.find("/libxml2.so");
+        o.crash_in_libxml = memory_fault && libxml != std::string::npos &&
+                            (o.crash.find(" called from ") == std::string::npos ||
+                             libxml > o.crash.find(" called from "));
         return o;
     }
 
@@ -238,20 +286,24 @@ private:
     fs::path out_dir_;
 };
 
-const char* kind_name(oom::Kind kind) { return kind == oom::Kind::libxml ? "libxml2" : "new"; }
+// "new" and "libxml2" fail once, "new+" and "libxml2+" from N on.
+const char* kind_name(Fault f) {
+    if (f.kind == oom::Kind::libxml) return f.mode == oom::Mode::once ? "libxml2" : "libxml2+";
+    return f.mode == oom::Mode::once ? "new" : "new+";
+}
 
 int g_bugs = 0;
 int g_upstream = 0;
 
-void bug(const std::string& what, oom::Kind kind, long n, const Outcome& o) {
+void bug(const std::string& what, Fault kind, long n, const Outcome& o) {
     ++g_bugs;
     std::printf("  BUG at %s N=%ld: %s; exit %d\n", kind_name(kind), n, what.c_str(), o.status);
     if (g_bugs <= 20) std::printf("    stdout: %s\n    stderr: %s\n", o.out.c_str(), o.err.c_str());
 }
 
 // The loop over N for one command on one file and one kind of allocation.
-void sweep(Harness& h, const char* label, Command command, const std::vector<std::string>& args, oom::Kind kind) {
-    const bool isolated = kind == oom::Kind::libxml;
+void sweep(Harness& h, const char* label, Command command, const std::vector<std::string>& args, Fault kind) {
+    const bool isolated = kind.kind == oom::Kind::libxml;
     (void)h.run(command, args, kind, 0, false);  // first use: compiles the schema, fills caches
     const Outcome base = h.run(command, args, kind, 0, false);
     long closed = 0, absorbed = 0, crashes = 0, n = 1;
@@ -278,7 +330,7 @@ void sweep(Harness& h, const char* label, Command command, const std::vector<std
             // The failure was absorbed (e.g. a nothrow new in std::stable_sort
             // falls back to sorting in place) with the same result; libxml2,
             // though, cannot be trusted to have absorbed one.
-            if (kind == oom::Kind::libxml && o.status == hsfanim::tool::exit_ok) {
+            if (kind.kind == oom::Kind::libxml && o.status == hsfanim::tool::exit_ok) {
                 bug("exit 0 after a libxml2 allocation failed", kind, n, o);
             }
             ++absorbed;
@@ -297,7 +349,7 @@ void sweep(Harness& h, const char* label, Command command, const std::vector<std
         ++g_bugs;
         std::printf("  BUG: still failing allocations after %ld runs\n", kMaxRuns);
     }
-    std::printf("%-7s %-7s %-45s exit %d, %5ld allocations: %5ld failed closed, %4ld absorbed, %ld crashed\n",
+    std::printf("%-7s %-8s %-45s exit %d, %5ld allocations: %5ld failed closed, %4ld absorbed, %ld crashed\n",
                 label, kind_name(kind), fs::path(args.back()).filename().c_str(), base.status,
                 base.count.allocations, closed, absorbed, crashes);
     std::fflush(stdout);
@@ -315,9 +367,12 @@ int main(int argc, char** argv) {
     for (int i = 2; i < argc; ++i) {
         const std::string file = argv[i];
         for (const oom::Kind kind : {oom::Kind::operator_new, oom::Kind::libxml}) {
-            sweep(h, "lint", hsfanim::tool::run_lint, {"hsfanim", "lint", "-j1", file}, kind);
-            sweep(h, "compile", hsfanim::tool::run_compile,
-                  {"hsfanim", "compile", "-j1", "-o", h.output_path(), file}, kind);
+            for (const oom::Mode mode : {oom::Mode::once, oom::Mode::from}) {
+                const Fault f{kind, mode};
+                sweep(h, "lint", hsfanim::tool::run_lint, {"hsfanim", "lint", "-j1", file}, f);
+                sweep(h, "compile", hsfanim::tool::run_compile,
+                      {"hsfanim", "compile", "-j1", "-o", h.output_path(), file}, f);
+            }
         }
     }
     if (g_upstream > 0) std::printf("%d crash(es) inside libxml2 (upstream, not gated)\n", g_upstream);
