@@ -10,6 +10,9 @@ option(HSFANIM_BUILD_TESTS "Build the tests" ${HSFANIM_MASTER_PROJECT})
 option(HSFANIM_INSTALL "Generate the install target" ${HSFANIM_MASTER_PROJECT})
 option(HSFANIM_WERROR "Treat warnings as errors" OFF)
 option(HSFANIM_FUZZ_WITH_LIBFUZZER "Link the fuzz targets with libFuzzer (clang) instead of the replay main" OFF)
+option(HSFANIM_FUZZ_WITH_AFL "Link the fuzz targets with AFL++'s libFuzzer driver (CMAKE_CXX_COMPILER afl-clang-fast++) instead of the replay main" OFF)
+set(HSFANIM_FUZZ_LIBXML2_PREFIX "" CACHE PATH
+    "Link the fuzz targets against the libxml2 installed here (tests/fuzz/libxml2/build-instrumented.sh) instead of the system one")
 option(HSFANIM_BUILD_BENCHMARKS "With the tests, build the Google Benchmark programs of tests/bench (skipped when libbenchmark is missing)" ON)
 set(HSFANIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
@@ -28,7 +31,15 @@ endif()
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
+if(HSFANIM_FUZZ_LIBXML2_PREFIX)
+  # The instrumented libxml2 comes first (a fresh build directory: pkg-config's result is cached).
+  set(ENV{PKG_CONFIG_PATH} "${HSFANIM_FUZZ_LIBXML2_PREFIX}/lib/pkgconfig:$ENV{PKG_CONFIG_PATH}")
+endif()
 pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+if(HSFANIM_FUZZ_LIBXML2_PREFIX AND NOT LIBXML2_LIBDIR STREQUAL "${HSFANIM_FUZZ_LIBXML2_PREFIX}/lib")
+  message(FATAL_ERROR "HSFANIM_FUZZ_LIBXML2_PREFIX: no libxml-2.0.pc under ${HSFANIM_FUZZ_LIBXML2_PREFIX}/lib/pkgconfig "
+                      "(found ${LIBXML2_LIBDIR}); run tests/fuzz/libxml2/build-instrumented.sh first")
+endif()
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)

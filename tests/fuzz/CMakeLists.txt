@@ -2,8 +2,10 @@
 #
 # Each target is one file, tests/fuzz/<name>.cpp, defining LLVMFuzzerTestOneInput.
 # With HSFANIM_FUZZ_WITH_LIBFUZZER=ON (clang; the `fuzz` preset) it links
-# libFuzzer; otherwise it links replay_main.cpp and is an ordinary program.
-# Either way a ctest test `fuzz.<name>` replays the seeds and past crashers.
+# libFuzzer; with HSFANIM_FUZZ_WITH_AFL=ON (afl-clang-fast++; the `afl`
+# preset) AFL++'s driver; otherwise it links replay_main.cpp and is an
+# ordinary program. Either way a ctest test `fuzz.<name>` replays the seeds
+# and past crashers.
 #
 # Adding a target is one line:
 #   hsfanim_fuzz_target(fuzz_compile LIBS hsfanim::lower SEEDS ${xml_seeds})
@@ -28,15 +30,33 @@ function(hsfanim_fuzz_target name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${F_LIBS})
   hsfanim_warnings(${name})
-  if(HSFANIM_FUZZ_WITH_LIBFUZZER)
+  if(HSFANIM_FUZZ_WITH_LIBFUZZER OR HSFANIM_FUZZ_WITH_AFL)
     separate_arguments(engine UNIX_COMMAND "${HSFANIM_FUZZ_ENGINE_FLAGS}")
     target_compile_options(${name} PRIVATE ${engine})
     target_link_options(${name} PRIVATE ${engine})
+  endif()
+  if(HSFANIM_FUZZ_WITH_LIBFUZZER)
     # -runs=0: execute every input of the given directories once, mutate nothing.
     set(replay -runs=0 ${F_SEEDS})
     if(EXISTS ${HSFANIM_FUZZ_REGRESS}/${name})
       list(APPEND replay ${HSFANIM_FUZZ_REGRESS}/${name})
     endif()
+  elseif(HSFANIM_FUZZ_WITH_AFL)
+    # AFL++'s driver runs the files it is given, one by one (no directories):
+    # the list as of configure time.
+    set(replay "")
+    foreach(seed IN LISTS F_SEEDS)
+      if(IS_DIRECTORY ${seed})
+        file(GLOB_RECURSE found ${seed}/*${F_SUFFIX})
+        list(SORT found)
+        list(APPEND replay ${found})
+      else()
+        list(APPEND replay ${seed})
+      endif()
+    endforeach()
+    file(GLOB_RECURSE found ${HSFANIM_FUZZ_REGRESS}/${name}/*)
+    list(SORT found)
+    list(APPEND replay ${found})
   else()
     target_sources(${name} PRIVATE replay_main.cpp)
     set(replay --suffix=${F_SUFFIX} ${F_SEEDS})
@@ -65,3 +85,15 @@ hsfanim_fuzz_target(fuzz_roundtrip LIBS hsfanim::lower hsfanim::rt)
 get_property(targets GLOBAL PROPERTY HSFANIM_FUZZ_TARGETS)
 list(JOIN targets "\n" targets_text)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/targets.txt "${targets_text}\n")
+
+# The product binaries carry no fuzz mode (reliability.md §7 C.8): in every
+# build that is not itself a fuzz build (dev, asan, release), `hsfanim` and the
+# runtime library have no fuzzing symbols and check the checksum.
+if(NOT HSFANIM_FUZZ_WITH_LIBFUZZER AND NOT HSFANIM_FUZZ_WITH_AFL)
+  find_program(NM NAMES ${CMAKE_NM} nm)
+  add_test(NAME fuzz.no_fuzz_mode
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_fuzz_mode.sh ${NM} $<TARGET_FILE:hsfanim>
+                   ${PROJECT_SOURCE_DIR}/corpus/valid/position/linear.xml ${CMAKE_CURRENT_BINARY_DIR}/no_fuzz_mode
+                   $<TARGET_FILE:hsfanim_rt>)
+  set_tests_properties(fuzz.no_fuzz_mode PROPERTIES LABELS fuzz TIMEOUT 60)
+endif()
