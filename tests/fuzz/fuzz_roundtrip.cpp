@@ -62,7 +62,7 @@ void flatten(const rtp::Animation& a, double until, std::vector<Sampled>& out) {
                  "%g]\n--- document:\n%s",
                  a.name.c_str(), static_cast<int>(t.channel), tick, want[0], want[1], want[2], want[3], got[0],
                  got[1], got[2], got[3], xml.c_str());
-    HSFANIM_FUZZ_CHECK(!"sampled value differs from the model");
+    hsfanim::fuzz::broken("sampled value differs from the model", __FILE__, __LINE__);
 }
 
 // Position and scale: within 1e-4 of the magnitude, plus the quantization bound.
@@ -129,7 +129,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             hsfanim::diag::render_text(text, d, {.color = false, .show_source = false});
         std::fprintf(stderr, "fuzz_roundtrip: a generated document does not lint:\n%s--- diagnostics:\n%s",
                      xml.c_str(), text.str().c_str());
-        HSFANIM_FUZZ_CHECK(!"generated document lints");
+        hsfanim::fuzz::broken("a generated document lints", __FILE__, __LINE__);
     }
     hsfanim::lower::LowerOptions options;
     if (bound > 0) {

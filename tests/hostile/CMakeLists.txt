@@ -69,3 +69,20 @@ add_test(NAME hostile.oom
                  ${oom_corpus}/valid/sensors/click.xml
                  ${oom_corpus}/invalid/SCHEMA_INVALID/attribute_type.xml)
 set_tests_properties(hostile.oom PROPERTIES LABELS hostile TIMEOUT 120)
+
+# Deterministic output (reliability.md §7 B.9): the same bytes from another
+# directory, locale, time zone and umask, exact and quantized.
+add_test(NAME hostile.deterministic
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deterministic.sh $<TARGET_FILE:hsfanim>
+                 ${CMAKE_CURRENT_BINARY_DIR}/work/deterministic
+                 ${PROJECT_SOURCE_DIR}/corpus/valid/nesting/deep.xml
+                 ${PROJECT_SOURCE_DIR}/corpus/valid/sensors/click.xml
+                 ${PROJECT_SOURCE_DIR}/corpus/valid/quaternion/squad.xml)
+set_tests_properties(hostile.deterministic PROPERTIES LABELS hostile TIMEOUT 60)
+
+# The XSD's shape (reliability.md §7 E.2): no identity constraints, no bounded
+# maxOccurs above 1, nothing included.
+find_program(XMLLINT xmllint REQUIRED)
+add_test(NAME hostile.xsd_shape COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/xsd_shape.sh ${XMLLINT}
+                                        ${PROJECT_SOURCE_DIR}/schema/hsfanim.xsd)
+set_tests_properties(hostile.xsd_shape PROPERTIES LABELS hostile TIMEOUT 30)
