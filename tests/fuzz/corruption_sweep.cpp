@@ -5,7 +5,8 @@
 // attacker would produce them. Each mutant must be refused with an error
 // code and message, or open and play finite values through every host entry
 // point (fuzz_play.h) and at 16 more ticks by seek. A broken invariant or a
-// sanitizer report aborts, naming the file and the mutant.
+// sanitizer report aborts, naming the file and the mutant. First, each file
+// unmutated must open and play at offsets +1, +2 and +3 of a larger buffer.
 //
 //   corruption_sweep MUTANTS FILE.hsfa...
 #include <unistd.h>
@@ -92,6 +93,15 @@ int main(int argc, char** argv) {
         }
         const std::vector<std::uint8_t> original(bytes.begin(), bytes.end() - rt::trailer_size);
         HSFANIM_FUZZ_CHECK(run(original));
+        // The same bytes at offsets +1, +2 and +3 of a larger buffer open and
+        // play alike (reliability.md §7 B.5; UBSan watches the reads).
+        for (std::size_t shift = 1; shift <= 3; ++shift) {
+            std::vector<std::uint8_t> larger(bytes.size() + shift);
+            std::memcpy(larger.data() + shift, bytes.data(), bytes.size());
+            const auto program = rt::Program::open(larger.data() + shift, bytes.size(), nullptr);
+            HSFANIM_FUZZ_CHECK(program.has_value());
+            hsfanim::fuzz::play_and_check(*program);
+        }
         Random random{static_cast<std::uint64_t>(f)};
         long opened = 0;
         std::vector<std::uint8_t> mutant;

@@ -91,5 +91,16 @@ printf '<Animdef><Animation Name="a" Target="SPATH:M/a"><Timeline>0 10 5</Timeli
 cmp -s "$out" "$old" || fail "bad input: the old output was touched"
 echo "ok: a failed compile leaves the old output"
 
+# A symlink at the output path is replaced by the new file; the file it
+# pointed to is left as it was (atomic_file.h: the link itself is replaced).
+rm -f "$out"
+cp "$old" "$work/link-target"
+ln -s link-target "$out"
+"$hsfanim" compile --quiet -j1 "$input" -o "$out" || fail "symlink: compile failed"
+[ -L "$out" ] && fail "symlink: the output is still a symlink"
+cmp -s "$out" "$fresh" || fail "symlink: the output is not the compiled file"
+cmp -s "$work/link-target" "$old" || fail "symlink: the link's target was written through"
+echo "ok: a symlink at the output path is replaced, its target untouched"
+
 [ "$failures" -eq 0 ] || { echo "$failures failure(s)"; exit 1; }
 echo "all passed"

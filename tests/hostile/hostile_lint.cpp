@@ -522,7 +522,27 @@ int group_depth() {
               {},
               1,
               {"[LIMIT_DEPTH]"}};
-    return run_group("depth", moved(std::move(c), std::move(open)));
+    // The format's deepest nesting of Animations (reliability.md §7 A.4):
+    // Animdef, k Animations and the innermost interpolator are k + 2 elements
+    // deep, so 62 Animations are at the limit of 64, 63 one past it.
+    const auto nested = [](int k) {
+        std::string x = kDecl + "<Animdef TicksPerSecond=\"10\">";
+        for (int i = 0; i < k; ++i) {
+            x += "<Animation Name=\"a" + std::to_string(i) + "\"";
+            if (i == 0) x += " Target=\"SPATH:MODEL/t\"";
+            x += "><Timeline>0 10</Timeline>";
+        }
+        x += "<PosInterpolator Name=\"p\">[0 0 0] [1 1 1]</PosInterpolator>";
+        x += repeat("</Animation>", static_cast<std::size_t>(k));
+        return x + "</Animdef>\n";
+    };
+    Case at_limit{"animations_nested_62", nested(62), {}, 0, {}, {"error"}};
+    Case past_limit{"animations_nested_63",
+                    nested(63),
+                    {},
+                    1,
+                    {"error: elements nested 65 deep; the limit is 64 [LIMIT_DEPTH]"}};
+    return run_group("depth", moved(std::move(c), std::move(open), std::move(at_limit), std::move(past_limit)));
 }
 
 // One animation with n ticks and n position keys (about 27 bytes per tick and key).
