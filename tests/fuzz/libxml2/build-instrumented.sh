@@ -60,8 +60,11 @@ echo "== source: $src"
 flags="-O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all"
 build=$dir/build
 mkdir -p "$build"
-cd "$src"
-[ -x configure ] || NOCONFIGURE=1 ./autogen.sh
+# As Debian's rules do (dh_autoreconf): the shipped build files come from an
+# older automake, and make would try to regenerate them half-way otherwise.
+if [ ! -f "$src/.hsfanim-autoreconf" ]; then
+  (cd "$src" && autoreconf -fi >/dev/null 2>&1 && touch .hsfanim-autoreconf)
+fi
 cd "$build"
 # As Debian's build, less what is not installed here or not needed for
 # parsing from memory: no Python bindings, no ICU, no lzma.
