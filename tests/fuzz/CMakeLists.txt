@@ -106,6 +106,7 @@ add_executable(corruption_sweep corruption_sweep.cpp)
 target_include_directories(corruption_sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(corruption_sweep PRIVATE hsfanim::rt)
 hsfanim_warnings(corruption_sweep)
+add_dependencies(fuzz-targets corruption_sweep)  # the fuzz preset replays it too, under ASan and UBSan
 file(GLOB frozen_binaries ${PROJECT_SOURCE_DIR}/corpus/binary/v1/*.hsfa)
 list(SORT frozen_binaries)
 set(mutants 200000)

@@ -199,8 +199,13 @@ TEST_CASE("format limits: quantized keys are bounded by their decoded range") {
 }
 
 TEST_CASE("format limits: the fuzz_runtime input with huge TCB parameters is refused") {
-    const std::filesystem::path root = std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
-    const std::filesystem::path input = root / "corpus/regress/fuzz_runtime/nonfinite-state-huge-tcb";
+    // ctest runs the unit tests from the source root (hsfanim_add_test.cmake);
+    // __FILE__ is the fallback, and is relative to the build directory when
+    // ccache rewrites paths (base_dir).
+    const std::filesystem::path name = "corpus/regress/fuzz_runtime/nonfinite-state-huge-tcb";
+    const std::filesystem::path input =
+        std::filesystem::exists(name) ? name
+                                      : std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / name;
     std::ifstream in(input, std::ios::binary);
     REQUIRE(in);
     std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
