@@ -72,11 +72,18 @@ bool close3(const double* want, const double* got, double bound) {
     return true;
 }
 
-// Rotation: the angle between the two (q and -q are the same rotation).
+// Rotation: the angle between the two (q and -q are the same rotation), of
+// the normalised quaternions: keys written as floats are unit only to about
+// 1e-7, which acos near 1 turns into hundredths of a degree.
 bool close_rotation(const double* want, const double* got, double bound_degrees) {
-    double dot = 0;
-    for (int i = 0; i < 4; ++i) dot += want[i] * got[i];
-    const double angle = 2 * std::acos(std::min(1.0, std::fabs(dot))) * 180 / 3.14159265358979323846;
+    double dot = 0, ww = 0, gg = 0;
+    for (int i = 0; i < 4; ++i) {
+        dot += want[i] * got[i];
+        ww += want[i] * want[i];
+        gg += got[i] * got[i];
+    }
+    const double c = std::min(1.0, std::fabs(dot) / std::sqrt(ww * gg));
+    const double angle = 2 * std::acos(c) * 180 / 3.14159265358979323846;
     return angle <= 0.05 + bound_degrees;
 }
 

@@ -5,7 +5,8 @@
 // the format fixes it:
 //   - at a key's tick: that key's value, whatever the interpolation;
 //   - inside a linear segment (l): the linear interpolation of its two keys
-//     (SLERP for a quaternion channel); inside a discrete one (d): the
+//     (SLERP for a quaternion channel, unless its keys are a half turn
+//     apart); inside a discrete one (d): the
 //     segment's first key; inside a spline segment (t, b): not fixed here;
 //   - before the first key: the first key; after the last: the last.
 // A segment's kind is its first key's modifier, else the interpolator's
@@ -114,6 +115,11 @@ inline std::optional<Expected> expected(const Animation& a, const Track& t, doub
     const double* p = t.keys[j].v;
     const double* q = t.keys[j + 1].v;
     if (t.channel == Channel::rotation) {
+        // Keys (nearly) 90 degrees apart in 4D, i.e. a half turn: both ways
+        // round are as short, and which one is taken hangs on rounding (the
+        // lowering normalises, quantization moves keys). Not fixed.
+        const double c = p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3];
+        if (std::fabs(c) < 0.02) return std::nullopt;
         slerp(p, q, u, e.v);
     } else {
         for (int i = 0; i < 3; ++i) e.v[i] = p[i] + u * (q[i] - p[i]);
