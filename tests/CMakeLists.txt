@@ -27,6 +27,7 @@ add_custom_target(update-goldens
   COMMENT "Rewriting the corpus goldens")
 
 add_subdirectory(cli)
+add_subdirectory(hoops)
 add_subdirectory(man)
 add_subdirectory(runtime)
 add_subdirectory(readme)

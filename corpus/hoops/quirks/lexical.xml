@@ -1,4 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
+<!-- a comment with <balanced> brackets is skipped whole -->
 <Animdef Name="tight" TicksPerSecond="10" Vendor="R&amp;amp;D &amp;quot;lab&amp;quot;" Version="'2'">
   <TargetObject Name="cap" Path="SPATH:MODEL/pen/cap" Collision="1"/>
   <Animation Target="TOB:cap" Name="pull" Loop="0" Delay="0" Active="1">

@@ -169,6 +169,7 @@ private:
     std::size_t tokens_ = 0;
     std::vector<Element> open_;
     std::vector<Element> roots_;
+    std::vector<Comment> comments_;  // around the roots
 };
 
 void Tokenizer::close(Element&& e) {
@@ -194,6 +195,13 @@ bool Tokenizer::declaration() {
                         "remove the '>' from the comment");
     }
     ++i_;
+    if (!comment) return true;
+    if (!count_token(start)) return false;
+    // The check above leaves at least "<!--" + "-->" (i_ is past the '>').
+    Comment c{std::string(t_.substr(start + 4, i_ - 3 - (start + 4))), static_cast<Offset>(start), 0};
+    std::vector<Comment>& into = open_.empty() ? comments_ : open_.back().comments;
+    c.before = open_.empty() ? roots_.size() : open_.back().children.size();
+    into.push_back(std::move(c));
     return true;
 }
 
@@ -401,7 +409,7 @@ std::optional<DialectDocument> Tokenizer::run() {
         fail(t_.size(), "no element in the input");
         return std::nullopt;
     }
-    return DialectDocument{src_, std::move(roots_)};
+    return DialectDocument{src_, std::move(roots_), std::move(comments_)};
 }
 
 }  // namespace

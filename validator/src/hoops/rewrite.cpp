@@ -26,20 +26,51 @@
 //   R12 a number of a key or timeline entry (not of a modifier group such
 //       as [t T C B]) that starts with '+' or '.' is written as HOOPS reads
 //       it, without them: '.5' is 5, '+1' is 1 (MIGRATE_INTEGER_VALUE, §1.4).
+//   R13 a Timeline that is not strictly increasing is written as HOOPS
+//       reads it: each tick inserted in sorted place, an equal one replacing
+//       the earlier; the keys keep their order, so key i pairs with the i-th
+//       smallest tick, and R11b drops those left over (MIGRATE_TIMELINE_ORDER,
+//       §5).
+//   R14 an Animation with an interpolator that needs a target, and no Target
+//       of its own, gets "TOB:" of a TargetObject alias without a Path, added
+//       first in the root: HOOPS inherits no target (neither the parent
+//       animation's nor the enclosing TargetObject's) and so applies it to
+//       nothing (MIGRATE_NO_TARGET, §3.4, §7.4, §13.7; DECISIONS §2, §5.5).
+//   R15 quaternion keys of a top-level animation that HOOPS's sign fix
+//       negates are written negated, without the modifiers the replacement
+//       key loses ('l', '[es N]'), so R8 then marks them squad
+//       (MIGRATE_QUAT_SIGN_FIX, §6.9).
+//   R16 a looping animation whose Timeline starts at t0 > 0 gets one more
+//       tick, its last L plus t0, and every interpolator one more key
+//       holding what HOOPS shows in the dead stretch of each cycle after the
+//       first: the last key, or for step interpolators the key before it,
+//       which they show through L (MIGRATE_LOOP_DEAD_TIME, §6.3, §6.12).
+//       The format then cycles over [t0, L + t0], L ticks like HOOPS's
+//       [0, L], the hold standing where HOOPS's [0, t0) comes round again.
+//   R17 comments are kept; '--' in one, which XML forbids, gets a space
+//       (MIGRATE_LITERAL_TEXT).
 // Refused (HOOPS_SYNTAX): a second top-level element, list items in a known
 // element that holds none, and a bracketed key without a number, on which
 // HOOPS's reader loops forever (§4).
 // Not changed: unknown elements and attributes (HOOPS skips them; lint
-// reports them), comments (not kept), CONTINUE of a dormant animation
-// (HOOPS restarts it once an ACTIVATE has run on it), and
-// targets that the format would inherit and HOOPS does not.
+// reports them), CONTINUE of a dormant animation (HOOPS restarts it once an
+// ACTIVATE has run on it), and quaternion keys of nested animations (HOOPS
+// fixes no signs there, and the format always takes the short way; lint
+// --hoops P6 reports them). Not exact: R16 gives a spline ('b', 'f') ending
+// at the last key a neighbour where HOOPS has none, which changes the
+// timing correction of its last segment (§6.6); and in the hold the
+// animation is running here, while HOOPS's is not (ONANIMRUNNING).
 #include "rewrite.h"
+
+#include "writer.h"
 
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <climits>
 #include <cstdlib>
+#include <functional>
+#include <optional>
 #include <string_view>
 #include <unordered_map>
 
@@ -63,6 +94,15 @@ constexpr std::array<std::string_view, 8> kContainers = {
 };
 
 bool one_of(std::string_view s, const auto& set) { return std::find(set.begin(), set.end(), s) != set.end(); }
+
+// Interpolators that show key k through t_{k+1} (§6.12).
+constexpr std::array<std::string_view, 5> kStepElements = {
+    "MatrixInterpolator", "SegSwitchInterpolator", "AttSwitchInterpolator", "SegMoveInterpolator",
+    "InstanceCreateInterpolator",
+};
+// Interpolators that act on segments their keys name, not on the target (§6.12).
+constexpr std::array<std::string_view, 3> kNoTarget = {"Timeline", "SegSwitchInterpolator",
+                                                       "InstanceCreateInterpolator"};
 
 enum class Kind { integer, flag };
 struct IntegerAttribute {
@@ -115,9 +155,11 @@ public:
                 if (name != nullptr) active_by_default_.emplace(name->value, active == nullptr || c_atoi(active->value) > 0);
             }
         }
+        comments(doc_.comments, "/");
         for (Element& root : doc_.roots) {
             if (!element(root, "/" + root.name, nullptr, 0, false)) return false;
         }
+        add_no_target_alias();
         return true;
     }
 
@@ -142,12 +184,23 @@ private:
     void extra_keys(Element& e, const std::string& path, const Element* parent);
     void action(Element& e, const std::string& path);
     bool keys_have_numbers(const Element& e);
+    void comments(std::vector<Comment>& list, const std::string& path);
+    void timeline_order(Element& e, const std::string& path);
+    void no_target(Element& e, const std::string& path, const Element* parent);
+    void sign_fix(Element& e, const std::string& path);
+    void loop_dead_time(Element& e, const std::string& path);
+    void add_no_target_alias();
 
     DialectDocument& doc_;
     diag::DiagnosticSink& sink_;
     // Top-level animations by Name (the first of a name, as HOOPS finds
     // them): whether each is active by default (R9b).
     std::unordered_map<std::string, bool> active_by_default_;
+    // R14: the alias of no object, once an animation needs it.
+    std::string no_target_alias_;
+    bool no_target_used_ = false;
+    // While the children of an Animation are rewritten: whether it is nested (R15).
+    bool parent_is_nested_ = false;
 };
 
 void Rewriter::deduplicate(Element& e, const std::string& path) {
@@ -417,6 +470,234 @@ bool Rewriter::keys_have_numbers(const Element& e) {
     return true;
 }
 
+// R17
+void Rewriter::comments(std::vector<Comment>& list, const std::string& path) {
+    for (Comment& c : list) {
+        std::string text = xml_comment_text(c.text);
+        if (text == c.text) continue;
+        note(Code::MIGRATE_LITERAL_TEXT, c.at,
+             {"'--' inside a comment is written '- -' (and a final '-' gets a space): XML comments cannot hold it"},
+             path);
+        c.text = std::move(text);
+    }
+}
+
+Element* timeline_of(Element& animation) {
+    const auto t = std::find_if(animation.children.begin(), animation.children.end(),
+                                [](const Element& c) { return c.name == "Timeline"; });
+    return t == animation.children.end() ? nullptr : &*t;
+}
+
+// The tick HOOPS reads from a timeline entry: its number tokenizer skips a
+// leading '+' or '.' (§1.4, R12), then atoi (§5). nullopt for a bracketed or
+// quoted entry, which HOOPS reads as 0 and lint reports (U5).
+std::optional<long long> hoops_tick(std::string_view item) {
+    if (item.empty() || item[0] == '[' || item[0] == '"') return std::nullopt;
+    std::size_t i = 0;
+    while (i < item.size() && (item[i] == '+' || item[i] == '.')) ++i;
+    return c_atoi(item.substr(i));
+}
+
+std::optional<std::vector<long long>> hoops_ticks(const Element& timeline) {
+    std::vector<long long> ticks;
+    for (const Item& it : timeline.items) {
+        const auto v = hoops_tick(it.text);
+        if (!v) return std::nullopt;
+        ticks.push_back(*v);
+    }
+    return ticks;
+}
+
+std::string shortened(std::string s) { return s.size() > 60 ? s.substr(0, 57) + "..." : s; }
+
+// R13
+void Rewriter::timeline_order(Element& e, const std::string& path) {
+    Element* t = timeline_of(e);
+    if (t == nullptr) return;
+    const auto ticks = hoops_ticks(*t);
+    if (!ticks || std::adjacent_find(ticks->begin(), ticks->end(), std::greater_equal<>()) == ticks->end()) return;
+    // HOOPS inserts each tick in sorted place; an equal one replaces the earlier, so its item stands.
+    std::vector<std::pair<long long, std::size_t>> read;  // tick, index of its item
+    for (std::size_t i = 0; i < ticks->size(); ++i) {
+        const long long v = (*ticks)[i];
+        const auto at = std::lower_bound(read.begin(), read.end(), std::pair{v, std::size_t{0}});
+        if (at != read.end() && at->first == v) at->second = i;
+        else read.insert(at, {v, i});
+    }
+    std::string written, as_read;
+    for (const Item& it : t->items) written += (written.empty() ? "" : " ") + it.text;
+    std::vector<Item> items;
+    for (const auto& [v, i] : read) {
+        items.push_back({std::to_string(v), t->items[i].at});
+        as_read += (as_read.empty() ? "" : " ") + items.back().text;
+    }
+    note(Code::MIGRATE_TIMELINE_ORDER, t->items.front().at, {shortened(written), shortened(as_read)},
+         path + "/Timeline");
+    t->items = std::move(items);
+}
+
+// R14
+void Rewriter::no_target(Element& e, const std::string& path, const Element* parent) {
+    if (const Attribute* t = e.attribute("Target"); t != nullptr && !t->value.empty()) return;
+    const bool needs = std::any_of(e.children.begin(), e.children.end(), [](const Element& c) {
+        return one_of(c.name, kListElements) && !one_of(c.name, kNoTarget);
+    });
+    if (!needs || doc_.roots.size() != 1 || (doc_.roots[0].name != "Animdef" && doc_.roots[0].name != "BehaviorManager")) {
+        return;
+    }
+    if (no_target_alias_.empty()) {
+        std::vector<std::string> names;
+        const auto collect = [&names](const Element& x, const auto& self) -> void {
+            if (x.name == "TargetObject") {
+                if (const Attribute* n = x.attribute("Name")) names.push_back(n->value);
+            }
+            for (const Element& c : x.children) self(c, self);
+        };
+        collect(doc_.roots[0], collect);
+        no_target_alias_ = "hoops-no-target";
+        for (int i = 2; std::find(names.begin(), names.end(), no_target_alias_) != names.end(); ++i) {
+            no_target_alias_ = "hoops-no-target-" + std::to_string(i);
+        }
+    }
+    no_target_used_ = true;
+    const std::string why = parent != nullptr && parent->name == "Animation"
+                                ? " of its own (HOOPS does not inherit the parent animation's)"
+                            : parent != nullptr && parent->name == "TargetObject"
+                                ? " of its own (HOOPS does not apply the enclosing TargetObject)"
+                                : "";
+    note(Code::MIGRATE_NO_TARGET, e.at, {animation_label(e), why, "TOB:" + no_target_alias_}, path + "/@Target");
+    set_attribute(e, "Target", "TOB:" + no_target_alias_);
+}
+
+void Rewriter::add_no_target_alias() {
+    if (!no_target_used_) return;
+    Element& root = doc_.roots[0];
+    Element alias;
+    alias.name = "TargetObject";
+    alias.at = root.at;
+    alias.self_closing = true;
+    set_attribute(alias, "Name", no_target_alias_);
+    set_attribute(alias, "Path", "");
+    root.children.insert(root.children.begin(), std::move(alias));
+    for (Comment& c : root.comments) ++c.before;
+}
+
+// A bracketed key's numbers at its top level (modifier groups such as
+// [es N] skipped), and whether it has modifiers. false for a key that is not
+// bracketed.
+bool key_numbers(std::string_view item, std::vector<std::string>& numbers, bool& modified, bool& hold) {
+    numbers.clear();
+    modified = hold = false;
+    if (item.size() < 2 || item.front() != '[' || item.back() != ']') return false;
+    for (std::size_t i = 1; i + 1 < item.size();) {
+        if (item[i] == ' ') {
+            ++i;
+            continue;
+        }
+        if (item[i] == '[') {
+            int depth = 0;
+            for (; i + 1 < item.size(); ++i) {
+                if (item[i] == '[') ++depth;
+                else if (item[i] == ']' && --depth == 0) break;
+            }
+            ++i;
+            modified = true;
+            continue;
+        }
+        std::size_t j = i;
+        while (j + 1 < item.size() && item[j] != ' ' && item[j] != '[') ++j;
+        const std::string_view token = item.substr(i, j - i);
+        if ((token[0] >= '0' && token[0] <= '9') || token[0] == '-') {
+            numbers.emplace_back(token);
+        } else {
+            modified = true;
+            hold = hold || token.find('*') != std::string_view::npos;
+        }
+        i = j;
+    }
+    return true;
+}
+
+std::string negated(const std::string& number) {
+    if (number.starts_with('-')) return number.substr(1);
+    if (std::strtod(number.c_str(), nullptr) == 0) return number;
+    return "-" + number;
+}
+
+// R15: for k = 0 .. n-2, q_{k+1} := -q_{k+1} when q_k . q_{k+1} < 0, in turn
+// (§6.9); '*' keys are the zero quaternion then, so they flip nothing.
+void Rewriter::sign_fix(Element& e, const std::string& path) {
+    std::vector<std::array<double, 4>> q;
+    std::vector<bool> holds;
+    std::vector<std::string> numbers;
+    for (const Item& it : e.items) {
+        bool modified = false, hold = false;
+        if (!key_numbers(it.text, numbers, modified, hold)) return;
+        if (hold) {
+            q.push_back({0, 0, 0, 0});
+        } else if (numbers.size() == 4) {
+            std::array<double, 4> v{};
+            for (std::size_t i = 0; i < 4; ++i) v[i] = std::strtod(numbers[i].c_str(), nullptr);
+            q.push_back(v);
+        } else {
+            return;  // lint reports the key
+        }
+        holds.push_back(hold);
+    }
+    std::size_t flipped = 0, stripped = 0;
+    Offset first = 0;
+    for (std::size_t k = 0; k + 1 < q.size(); ++k) {
+        double dot = 0;
+        for (std::size_t i = 0; i < 4; ++i) dot += q[k][i] * q[k + 1][i];
+        if (dot >= 0 || holds[k + 1]) continue;
+        for (double& c : q[k + 1]) c = -c;
+        Item& it = e.items[k + 1];
+        bool modified = false, hold = false;
+        (void)key_numbers(it.text, numbers, modified, hold);
+        std::string text = "[";
+        for (const std::string& n : numbers) text += " " + negated(n);
+        it.text = text + "]";
+        if (flipped++ == 0) first = it.at;
+        if (modified) ++stripped;
+    }
+    if (flipped == 0) return;
+    note(Code::MIGRATE_QUAT_SIGN_FIX, first,
+         {std::to_string(flipped),
+          stripped == 0 ? std::string()
+                        : "; the modifiers of " + std::to_string(stripped) +
+                              " of them are dropped, as HOOPS's replacement key has none"},
+         path);
+}
+
+// R16
+void Rewriter::loop_dead_time(Element& e, const std::string& path) {
+    const Attribute* loop = e.attribute("Loop");
+    Element* t = timeline_of(e);
+    if (loop == nullptr || loop->value != "1" || t == nullptr || t->items.size() < 2) return;
+    const auto ticks = hoops_ticks(*t);
+    if (!ticks || std::adjacent_find(ticks->begin(), ticks->end(), std::greater_equal<>()) != ticks->end()) return;
+    const long long t0 = ticks->front(), last = ticks->back();
+    if (t0 <= 0 || last + t0 > INT_MAX) return;
+    const std::size_t n = ticks->size();
+    t->items.push_back({std::to_string(last + t0), t->items.back().at});
+    std::size_t held = 0;
+    for (Element& c : e.children) {
+        if (c.name == "Timeline" || !one_of(c.name, kListElements) || c.items.size() != n) continue;
+        if (one_of(c.name, kStepElements)) {
+            Item before_last = c.items[n - 2];
+            c.items.insert(c.items.end() - 1, std::move(before_last));
+        } else {
+            Item copy = c.items[n - 1];
+            c.items.push_back(std::move(copy));
+        }
+        ++held;
+    }
+    note(Code::MIGRATE_LOOP_DEAD_TIME, t->items.front().at,
+         {animation_label(e), std::to_string(t0), std::to_string(last), std::to_string(t0),
+          std::to_string(last + t0), std::to_string(held)},
+         path + "/Timeline");
+}
+
 bool Rewriter::element(Element& e, const std::string& path, const Element* parent, long long parent_loop,
                        bool instance) {
     deduplicate(e, path);
@@ -430,6 +711,7 @@ bool Rewriter::element(Element& e, const std::string& path, const Element* paren
     }
     if (one_of(e.name, kListElements) && !keys_have_numbers(e)) return false;
 
+    comments(e.comments, path);
     long long loop = parent_loop;
     if (e.name == "Animation" && !instance) {
         if (const Attribute* inst = e.attribute("InstanceOf"); inst != nullptr && !inst->value.empty()) {
@@ -448,6 +730,8 @@ bool Rewriter::element(Element& e, const std::string& path, const Element* paren
             }
         }
         if (e.name == "Animation") {
+            timeline_order(e, path);
+            no_target(e, path, parent);
             animation(e, path, parent, parent_loop);
             const Attribute* l = e.attribute("Loop");
             loop = l != nullptr ? c_atoi(l->value) : (parent != nullptr && parent->name == "Animation" ? parent_loop : 0);
@@ -455,6 +739,10 @@ bool Rewriter::element(Element& e, const std::string& path, const Element* paren
         if (e.name == "TargetObject") pivot(e, path);
         extra_keys(e, path, parent);
         leading_signs(e, path);
+        if (e.name == "QuatRotInterpolator" && parent != nullptr && parent->name == "Animation" &&
+            !parent_is_nested_) {
+            sign_fix(e, path);
+        }
         if (e.name == "QuatRotInterpolator") quaternion_keys(e, path);
         if (e.name == "Action") action(e, path);
         if (e.name == "Condition") {
@@ -467,12 +755,18 @@ bool Rewriter::element(Element& e, const std::string& path, const Element* paren
     // Paths index an element among its siblings of the same name, when it has any.
     std::unordered_map<std::string_view, std::size_t> total, seen;
     for (const Element& c : e.children) ++total[c.name];
+    const bool nested = e.name == "Animation" && parent != nullptr && parent->name == "Animation";
     for (Element& c : e.children) {
         const std::size_t index = ++seen[c.name];
         const std::string child_path =
             path + "/" + c.name + (total[c.name] > 1 ? "[" + std::to_string(index) + "]" : "");
-        if (!element(c, child_path, &e, e.name == "Animation" ? loop : 0, instance)) return false;
+        const bool outer = parent_is_nested_;
+        if (e.name == "Animation") parent_is_nested_ = nested;
+        const bool ok = element(c, child_path, &e, e.name == "Animation" ? loop : 0, instance);
+        parent_is_nested_ = outer;
+        if (!ok) return false;
     }
+    if (e.name == "Animation" && !instance) loop_dead_time(e, path);
     return true;
 }
 

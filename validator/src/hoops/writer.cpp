@@ -255,6 +255,17 @@ void escape_text(std::string& out, std::string_view v) {
     }
 }
 
+void write_comment(std::string& out, const Comment& c, std::size_t depth) {
+    out.append(2 * depth, ' ');
+    out += "<!--";
+    out += xml_comment_text(c.text);
+    out += "-->\n";
+}
+
+// Children (or roots) with their comments in between.
+void write_all(std::string& out, const std::vector<Element>& elements, const std::vector<Comment>& comments,
+               std::size_t depth);
+
 void write(std::string& out, const Element& e, std::size_t depth) {
     out.append(2 * depth, ' ');
     out += '<';
@@ -266,7 +277,7 @@ void write(std::string& out, const Element& e, std::size_t depth) {
         escape_value(out, a.value);
         out += '"';
     }
-    if (e.items.empty() && e.children.empty()) {
+    if (e.items.empty() && e.children.empty() && e.comments.empty()) {
         out += "/>\n";
         return;
     }
@@ -278,12 +289,21 @@ void write(std::string& out, const Element& e, std::size_t depth) {
         }
     } else {
         out += '\n';
-        for (const Element& c : e.children) write(out, c, depth + 1);
+        write_all(out, e.children, e.comments, depth + 1);
         out.append(2 * depth, ' ');
     }
     out += "</";
     out += e.name;
     out += ">\n";
+}
+
+void write_all(std::string& out, const std::vector<Element>& elements, const std::vector<Comment>& comments,
+               std::size_t depth) {
+    std::size_t c = 0;
+    for (std::size_t i = 0; i <= elements.size(); ++i) {
+        for (; c < comments.size() && comments[c].before <= i; ++c) write_comment(out, comments[c], depth);
+        if (i < elements.size()) write(out, elements[i], depth);
+    }
 }
 
 }  // namespace
@@ -292,9 +312,19 @@ bool check_writable(const DialectDocument& doc, diag::DiagnosticSink& sink) {
     return NamespaceCheck(doc, sink).run();
 }
 
+std::string xml_comment_text(std::string_view text) {
+    std::string out;
+    for (const char c : text) {
+        if (c == '-' && !out.empty() && out.back() == '-') out += ' ';
+        out += c;
+    }
+    if (!out.empty() && out.back() == '-') out += ' ';
+    return out;
+}
+
 std::string write_xml(const DialectDocument& doc) {
     std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    for (const Element& e : doc.roots) write(out, e, 0);
+    write_all(out, doc.roots, doc.comments, 0);
     return out;
 }
 

@@ -2,10 +2,12 @@
 // well-formed XML 1.0 (UTF-8, two-space indentation, one element per line,
 // list items on the element's line separated by one space, attributes in
 // their order, values and text escaped so that they mean the same
-// characters: '&', '<', '>', '"' and tabs and line breaks in values).
+// characters: '&', '<', '>', '"' and tabs and line breaks in values;
+// comments where they were, between elements).
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "hsfanim/diag/sink.h"
 #include "hsfanim/hoops/dialect.h"
@@ -23,8 +25,13 @@ namespace hsfanim::hoops {
 /// HOOPS_SYNTAX at the input position that causes it and returns false.
 [[nodiscard]] bool check_writable(const DialectDocument& doc, diag::DiagnosticSink& sink);
 
-/// The XML text of `doc` (its roots; comments and declarations are not
+/// The XML text of `doc`: its roots and comments (declarations are not
 /// kept). Well-formed, with namespaces, when check_writable(doc) holds.
 [[nodiscard]] std::string write_xml(const DialectDocument& doc);
+
+/// `text` as the text of an XML comment, which cannot hold "--" or end in
+/// '-': a space goes after every '-' that another follows, and after a
+/// last '-'. Unchanged when it is already one.
+[[nodiscard]] std::string xml_comment_text(std::string_view text);
 
 }  // namespace hsfanim::hoops

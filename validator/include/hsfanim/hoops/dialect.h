@@ -10,6 +10,7 @@
 //     quotes are ordinary characters); an unquoted one to a space, '>' or '/';
 //   - a tag name runs from '<' to a space, '/' or '>'; `<X .../>`;
 //   - `<?...>` and `<!...>` are skipped to the '>' that balances their '<';
+//     the text of a comment `<!--...-->` between elements is kept;
 //   - any end tag closes the innermost open element (its name is kept);
 //   - an element holds child elements or list items: "quoted" (quotes kept),
 //     [bracketed] (nested brackets, brackets kept) or bare tokens (ending at
@@ -22,7 +23,7 @@
 // element; a stray end tag; end of input inside an element; names XML
 // cannot hold; control characters; bytes HOOPS skips in list content.
 // Limits: LIMIT_DEPTH above max_depth open elements, LIMIT_TOKENS above
-// max_tokens elements + attributes + items. It stops at the first error.
+// max_tokens elements + attributes + items + comments. It stops at the first error.
 #pragma once
 
 #include <cstddef>
@@ -42,6 +43,15 @@ struct Attribute {
     bool quoted = false;
 };
 
+/// A comment between elements: its text, between `<!--` and `-->`, placed
+/// before the child (or root) of index `before` (the number of children,
+/// or roots, for one after the last).
+struct Comment {
+    std::string text;
+    diag::Offset at = 0;  // the '<'
+    std::size_t before = 0;
+};
+
 /// One list item as written, quotes and brackets included.
 struct Item {
     std::string text;
@@ -54,6 +64,7 @@ struct Element {
     std::vector<Attribute> attributes;
     std::vector<Item> items;        // list content, or
     std::vector<Element> children;  // child elements (never both)
+    std::vector<Comment> comments;  // between the children, in order
     bool self_closing = false;
     std::string end_name;  // the name in its end tag, as written (HOOPS checks none)
     diag::Offset end_at = 0;
@@ -66,6 +77,7 @@ struct Element {
 struct DialectDocument {
     diag::SourcePtr source;
     std::vector<Element> roots;  // top-level elements, in order (normally one)
+    std::vector<Comment> comments;  // around them, in order
 };
 
 struct DialectOptions {

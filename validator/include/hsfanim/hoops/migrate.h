@@ -6,7 +6,7 @@
 // is none); the text is tokenized (dialect.h); the semantic changes are made
 // and each is reported as a MIGRATE_* note where it applies (the list is in
 // src/hoops/rewrite.cpp); the tree is written as XML (UTF-8, two-space
-// indentation). Elements, attributes and keys are all kept; comments and
+// indentation). Elements, attributes, keys and comments are all kept;
 // declarations are not.
 #pragma once
 
