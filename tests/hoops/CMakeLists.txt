@@ -39,7 +39,7 @@ add_test(NAME cli.migrate_setup COMMAND ${CMAKE_COMMAND} -E copy_directory ${hoo
 add_test(NAME cli.migrate_setup_in COMMAND ${CMAKE_COMMAND} -E make_directory ${mig}/in)
 add_test(NAME cli.migrate_setup_copy COMMAND ${CMAKE_COMMAND} -E copy ${semantics_cases} ${mig}/in)
 set_tests_properties(cli.migrate_setup_copy PROPERTIES DEPENDS "cli.migrate_setup;cli.migrate_setup_in")
-hsfanim_cli_test(migrate_directory EXIT 0 MATCH "notes in 8 files \\(8 checked\\)" ARGS migrate -j2 --no-source -o ${mig}/out/ ${mig}/in)
+hsfanim_cli_test(migrate_directory EXIT 0 MATCH "notes in 9 files \\(9 checked\\)" ARGS migrate -j2 --no-source -o ${mig}/out/ ${mig}/in)
 add_test(NAME cli.migrate_directory_same COMMAND ${CMAKE_COMMAND} -E compare_files ${mig}/out/squad_rotation.xml ${hoops}/semantics/squad_rotation.xml)
 add_test(NAME cli.migrate_in_place_clean COMMAND ${CMAKE_COMMAND} -E rm -f ${mig}/inplace.xml.bak)
 add_test(NAME cli.migrate_in_place_setup COMMAND ${CMAKE_COMMAND} -E copy ${hq} ${mig}/inplace.xml)

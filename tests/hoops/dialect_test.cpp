@@ -252,3 +252,67 @@ TEST_CASE("hsf: the embedded block is found from its declaration to its end tag"
     CHECK(!hoops::find_animation_block(std::string(kNone, sizeof kNone - 1)));
     CHECK(!hoops::is_container("<Animdef/>"));
 }
+
+TEST_CASE("dialect: comments between elements are kept in place, with their text") {
+    auto p = parse("<!--a--><Animdef><!-- b --><X/><!--c--></Animdef><!--d-->");
+    REQUIRE(p->doc);
+    const auto& doc = *p->doc;
+    REQUIRE(doc.comments.size() == 2);
+    CHECK(doc.comments[0].text == "a");
+    CHECK(doc.comments[0].before == 0);
+    CHECK(doc.comments[1].text == "d");
+    CHECK(doc.comments[1].before == 1);
+    const auto& root = doc.roots.at(0);
+    REQUIRE(root.comments.size() == 2);
+    CHECK(root.comments[0].text == " b ");
+    CHECK(root.comments[0].before == 0);
+    CHECK(root.comments[1].text == "c");
+    CHECK(root.comments[1].before == 1);
+    CHECK(root.comments[1].at == 31);
+}
+
+TEST_CASE("migrate: comments are written where they were; '--' inside one gets a space") {
+    diag::DiagnosticSink sink;
+    const std::string xml = migrated("<!---- x --- y --><Animdef><!--in--></Animdef>", sink);
+    CHECK(xml == "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!--- - x - - - y -->\n<Animdef>\n  <!--in-->\n"
+                 "</Animdef>\n");
+    REQUIRE(sink.diagnostics().size() == 1);
+    CHECK(sink.diagnostics()[0].id() == "MIGRATE_LITERAL_TEXT");
+}
+
+TEST_CASE("migrate: a looping Timeline from t0 > 0 gets tick L + t0 and a holding key per interpolator") {
+    diag::DiagnosticSink sink;
+    const std::string xml = migrated("<Animdef><Animation Target=\"SPATH:a\" Loop=\"3\"><Timeline>5 10 20</Timeline>"
+                                     "<PosInterpolator>[0 0 0] [1 0 0] [2 0 0]</PosInterpolator>"
+                                     "<SegSwitchInterpolator>\"a\" \"b\" \"c\"</SegSwitchInterpolator>"
+                                     "<AxisRotInterpolator>0 90</AxisRotInterpolator></Animation></Animdef>",
+                                     sink);
+    CHECK(xml.find("<Timeline>5 10 20 25</Timeline>") != std::string::npos);
+    CHECK(xml.find(">[0 0 0] [1 0 0] [2 0 0] [2 0 0]<") != std::string::npos);
+    CHECK(xml.find(">\"a\" \"b\" \"b\" \"c\"<") != std::string::npos);  // a step interpolator shows "b" through tick 20
+    CHECK(xml.find(">0 90</AxisRot") != std::string::npos);  // fewer keys than ticks: it holds its last anyway
+}
+
+TEST_CASE("migrate: timelines as HOOPS inserts them, sign fixes, and no inherited target") {
+    diag::DiagnosticSink sink;
+    const std::string xml = migrated(
+        "<Animdef><Animation Target=\"SPATH:a\"><Timeline>+10 0 10</Timeline>"
+        "<QuatRotInterpolator>[0 0 0 1] [[es 1] l 0 0 0 -1] [0 0 0 1]</QuatRotInterpolator>"
+        "<Animation><Timeline>0 1</Timeline><ScaleInterpolator>[1 1 1] [2 2 2]</ScaleInterpolator></Animation>"
+        "</Animation></Animdef>",
+        sink);
+    CHECK(xml.find("<Timeline>0 10</Timeline>") != std::string::npos);  // the second 10 replaces the first
+    CHECK(xml.find(">[b 0 0 0 1] [ 0 0 0 1]</QuatRot") != std::string::npos);  // negated, 'l' and [es 1] gone
+    CHECK(xml.find("<TargetObject Name=\"hoops-no-target\" Path=\"\"/>") != std::string::npos);
+    CHECK(xml.find("<Animation Target=\"TOB:hoops-no-target\">") != std::string::npos);
+}
+
+TEST_CASE("migrate: a tab between two numbers of a key is refused where it is") {
+    diag::DiagnosticSink sink;
+    CHECK(migrated("<Animdef><Animation Target=\"SPATH:a\"><Timeline>0</Timeline><PosInterpolator>[1\t2 3]</PosInterpolator>"
+                   "</Animation></Animdef>",
+                   sink) == "<failed>");
+    REQUIRE(!sink.diagnostics().empty());
+    CHECK(sink.diagnostics()[0].message.starts_with("a tab or line break between two numbers"));
+    CHECK(sink.diagnostics()[0].location.offset == 78);  // the tab
+}

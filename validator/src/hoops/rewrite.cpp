@@ -49,7 +49,16 @@
 //       [0, L], the hold standing where HOOPS's [0, t0) comes round again.
 //   R17 comments are kept; '--' in one, which XML forbids, gets a space
 //       (MIGRATE_LITERAL_TEXT).
-// Refused (HOOPS_SYNTAX): a second top-level element, list items in a known
+//   R18 attributes HOOPS does not have or reads past (RLoop, CurrentTick,
+//       AccelTime, DecelTime, IdleOnly, Sensor and Action Delay,
+//       TargetObject Rotation and Scale, FollowPath, the Modifiers of the
+//       Timeline and of interpolators other than AxisRot) get the value
+//       under which the format plays as HOOPS; the action types RESET,
+//       RESTART, INFOTEXT and LOADURL, which HOOPS ignores, get a '$' (a
+//       user-defined type, which the runtime ignores too) (MIGRATE_NOT_USED,
+//       §3, §8.3).
+// Refused (HOOPS_SYNTAX): a second top-level element, a tab or line break
+// between two numbers of a key (HOOPS reads one number, §1.4), list items in a known
 // element that holds none, and a bracketed key without a number, on which
 // HOOPS's reader loops forever (§4).
 // Not changed: unknown elements and attributes (HOOPS skips them; lint
@@ -95,6 +104,12 @@ constexpr std::array<std::string_view, 8> kContainers = {
 
 bool one_of(std::string_view s, const auto& set) { return std::find(set.begin(), set.end(), s) != set.end(); }
 
+// Lists of numbers (the others hold strings).
+constexpr std::array<std::string_view, 8> kNumeric = {
+    "Timeline",          "PosInterpolator",     "QuatRotInterpolator", "MatrixInterpolator",
+    "ColorInterpolator", "AxisRotInterpolator", "ScaleInterpolator",   "TrailInterpolator",
+};
+
 // Interpolators that show key k through t_{k+1} (§6.12).
 constexpr std::array<std::string_view, 5> kStepElements = {
     "MatrixInterpolator", "SegSwitchInterpolator", "AttSwitchInterpolator", "SegMoveInterpolator",
@@ -124,6 +139,42 @@ constexpr std::array kIntegers = {
     IntegerAttribute{"TrailInterpolator", "Weight", Kind::integer},
 };
 
+// R18: attributes of the format that HOOPS does not have, or reads past, and
+// the value under which the format plays as HOOPS does (§3, lint --hoops I5-I9,
+// I13, I16-I18).
+struct NotUsed {
+    std::string_view element, attribute, value, why;
+};
+constexpr std::string_view kNoSuchAttribute = "HOOPS has no such attribute";
+constexpr std::string_view kKeysOnly = "HOOPS reads modifiers from each key only";
+constexpr std::array kNotUsed = {
+    NotUsed{"Animation", "RLoop", "0", "HOOPS has no ping-pong looping"},
+    NotUsed{"Animation", "CurrentTick", "0", "HOOPS starts every animation at its beginning"},
+    NotUsed{"Animation", "AccelTime", "0", kNoSuchAttribute},
+    NotUsed{"Animation", "DecelTime", "0", kNoSuchAttribute},
+    NotUsed{"Condition", "IdleOnly", "0", "HOOPS has no idle-only flag"},
+    NotUsed{"Sensor", "Delay", "0", kNoSuchAttribute},
+    NotUsed{"Action", "Delay", "0", kNoSuchAttribute},
+    NotUsed{"TargetObject", "Rotation", "0 0 0 1", "HOOPS reads no initial rotation"},
+    NotUsed{"TargetObject", "Scale", "1 1 1", "HOOPS reads no initial scale"},
+    NotUsed{"Timeline", "Modifiers", "l", "HOOPS plays ticks linearly"},
+    NotUsed{"PosInterpolator", "FollowPath", "0", "HOOPS follows the path only on 'f' and 'fl' keys"},
+    NotUsed{"PosInterpolator", "Modifiers", "l", kKeysOnly},
+    NotUsed{"TrailInterpolator", "Modifiers", "l", kKeysOnly},
+    NotUsed{"ScaleInterpolator", "Modifiers", "l", kKeysOnly},
+    NotUsed{"ColorInterpolator", "Modifiers", "l", kKeysOnly},
+    NotUsed{"VertexMorphInterpolator", "Modifiers", "l", kKeysOnly},
+    NotUsed{"ColorMorphInterpolator", "Modifiers", "l", kKeysOnly},
+    NotUsed{"QuatRotInterpolator", "Modifiers", "b", kKeysOnly},
+    NotUsed{"MatrixInterpolator", "Modifiers", "d", kKeysOnly},
+    NotUsed{"SegSwitchInterpolator", "Modifiers", "d", kKeysOnly},
+    NotUsed{"AttSwitchInterpolator", "Modifiers", "d", kKeysOnly},
+    NotUsed{"SegMoveInterpolator", "Modifiers", "d", kKeysOnly},
+    NotUsed{"InstanceCreateInterpolator", "Modifiers", "d", kKeysOnly},
+};
+// Action types of the specification that HOOPS silently ignores (§8.3).
+constexpr std::array<std::string_view, 4> kIgnoredActions = {"RESET", "RESTART", "INFOTEXT", "LOADURL"};
+
 // C's atoi, without its undefined behaviour on overflow (clamped).
 long long c_atoi(std::string_view s) {
     std::size_t i = 0;
@@ -137,6 +188,8 @@ long long c_atoi(std::string_view s) {
     v = negative ? -v : v;
     return std::clamp<long long>(v, INT_MIN, INT_MAX);
 }
+
+std::string shortened(std::string s) { return s.size() > 60 ? s.substr(0, 57) + "..." : s; }
 
 class Rewriter {
 public:
@@ -177,6 +230,7 @@ private:
     void deduplicate(Element& e, const std::string& path);
     void literal_text(const Element& e, const std::string& path);
     void integers(Element& e, const std::string& path);
+    void not_used(Element& e, const std::string& path);
     void animation(Element& e, const std::string& path, const Element* parent, long long parent_loop);
     void pivot(Element& e, const std::string& path);
     void quaternion_keys(Element& e, const std::string& path);
@@ -261,6 +315,26 @@ void Rewriter::integers(Element& e, const std::string& path) {
                 a.value = read;
             }
         }
+    }
+}
+
+// R18
+void Rewriter::not_used(Element& e, const std::string& path) {
+    for (Attribute& a : e.attributes) {
+        for (const NotUsed& n : kNotUsed) {
+            if (n.element != e.name || n.attribute != a.name || a.value == n.value) continue;
+            note(Code::MIGRATE_NOT_USED, a.value_at, {a.name + " '" + a.value + "'", std::string(n.value), std::string(n.why)},
+                 path + "/@" + a.name);
+            a.value = n.value;
+        }
+    }
+    if (e.name != "Action") return;
+    if (Attribute* type = e.attribute("Type"); type != nullptr && one_of(type->value, kIgnoredActions)) {
+        note(Code::MIGRATE_NOT_USED, type->value_at,
+             {"action type '" + type->value + "'", "$" + type->value,
+              "HOOPS ignores it; a '$' type is user-defined, which the format hands to the host and does not act on"},
+             path + "/@Type");
+        type->value = "$" + type->value;
     }
 }
 
@@ -395,10 +469,6 @@ void Rewriter::extra_keys(Element& e, const std::string& path, const Element* pa
 // any '+' or '.' before it (§1.4); the format reads '.5' as 0.5. Only the
 // numeric lists: string keys are quoted, and a quoted '.' is text.
 void Rewriter::leading_signs(Element& e, const std::string& path) {
-    static constexpr std::array<std::string_view, 8> kNumeric = {
-        "Timeline",          "PosInterpolator",   "QuatRotInterpolator", "MatrixInterpolator",
-        "ColorInterpolator", "AxisRotInterpolator", "ScaleInterpolator", "TrailInterpolator",
-    };
     if (!one_of(e.name, kNumeric)) return;
     for (Item& it : e.items) {
         std::string& t = it.text;  // as written until here (R8, which adds to it, comes after)
@@ -458,6 +528,26 @@ void Rewriter::action(Element& e, const std::string& path) {
 }
 
 bool Rewriter::keys_have_numbers(const Element& e) {
+    if (one_of(e.name, kNumeric)) {
+        // HOOPS ends a number at a space or ']' only (§1.4): "1\t2" is one number to it.
+        for (const Item& it : e.items) {
+            std::size_t start = 0;
+            for (std::size_t i = 0; i <= it.text.size(); ++i) {
+                if (i < it.text.size() && it.text[i] != ' ' && it.text[i] != '[' && it.text[i] != ']') continue;
+                const std::string_view token = std::string_view(it.text).substr(start, i - start);
+                const std::size_t first = token.find_first_not_of("\t\n\r");
+                const std::size_t last = token.find_last_not_of("\t\n\r");
+                const std::size_t inner = first == std::string_view::npos ? std::string_view::npos
+                                                                          : token.find_first_of("\t\n\r", first);
+                if (inner != std::string_view::npos && inner < last) {
+                    return fail(it.at + static_cast<Offset>(start + inner),
+                                "a tab or line break between two numbers of the key '" + shortened(it.text) +
+                                    "': HOOPS separates numbers only at spaces and reads them as one; write a space");
+                }
+                start = i + 1;
+            }
+        }
+    }
     if (e.name == "Timeline") return true;
     for (const Item& it : e.items) {
         if (it.text[0] != '[') continue;
@@ -508,7 +598,6 @@ std::optional<std::vector<long long>> hoops_ticks(const Element& timeline) {
     return ticks;
 }
 
-std::string shortened(std::string s) { return s.size() > 60 ? s.substr(0, 57) + "..." : s; }
 
 // R13
 void Rewriter::timeline_order(Element& e, const std::string& path) {
@@ -722,6 +811,7 @@ bool Rewriter::element(Element& e, const std::string& path, const Element* paren
     }
     if (!instance) {
         integers(e, path);
+        not_used(e, path);
         if ((e.name == "Animdef" || e.name == "BehaviorManager") && parent == nullptr) {
             if (Attribute* d = e.attribute("Delay"); d != nullptr && d->value != "0") {
                 note(Code::MIGRATE_NOT_USED, d->value_at,
