@@ -18,6 +18,11 @@
 //       to Delay (MIGRATE_ACTIVATE_RESTART, §8.3; DECISIONS §5.7).
 //   R9b CONTINUE of a top-level animation that is active by default becomes
 //       RESTART: HOOPS restarts it (MIGRATE_CONTINUE_RESTART, §8.3).
+//   R9c neither applies to a looping animation: HOOPS re-schedules one at
+//       the phase it has reached (§6.2), which is what the format's
+//       ACTIVATE and CONTINUE do; they stay as written. (Not exact with a
+//       delay D in Value: HOOPS's start S = now + D - r replays the last D
+//       ticks, where the format waits D ticks.)
 //   R10 ONANINIMRUNNING becomes ONANIMRUNNING (MIGRATE_EVENT_SPELLING, §8.2).
 //   R11 an Animation with InstanceOf is kept, noted, and its subtree left
 //       as written apart from R1-R3: HOOPS never reads it (§3.4 [Q]).
@@ -205,7 +210,11 @@ public:
                 if (c.name != "Animation") continue;
                 const Attribute* name = c.attribute("Name");
                 const Attribute* active = c.attribute("Active");
-                if (name != nullptr) active_by_default_.emplace(name->value, active == nullptr || c_atoi(active->value) > 0);
+                const Attribute* loop = c.attribute("Loop");
+                if (name != nullptr) {
+                    top_level_.emplace(name->value, TopLevel{active == nullptr || c_atoi(active->value) > 0,
+                                                             loop != nullptr && c_atoi(loop->value) != 0});
+                }
             }
         }
         comments(doc_.comments, "/");
@@ -248,8 +257,12 @@ private:
     DialectDocument& doc_;
     diag::DiagnosticSink& sink_;
     // Top-level animations by Name (the first of a name, as HOOPS finds
-    // them): whether each is active by default (R9b).
-    std::unordered_map<std::string, bool> active_by_default_;
+    // them): whether each is active by default (R9b) and loops (R9c).
+    struct TopLevel {
+        bool active = true;
+        bool loops = false;
+    };
+    std::unordered_map<std::string, TopLevel> top_level_;
     // R14: the alias of no object, once an animation needs it.
     std::string no_target_alias_;
     bool no_target_used_ = false;
@@ -506,9 +519,10 @@ void Rewriter::action(Element& e, const std::string& path) {
     Attribute* type = e.attribute("Type");
     const Attribute* target = e.attribute("Target");
     if (type == nullptr || target == nullptr || !target->value.starts_with("ANIM:")) return;
+    const auto it = top_level_.find(target->value.substr(5));
+    if (it != top_level_.end() && it->second.loops) return;  // R9c
     if (type->value == "CONTINUE") {
-        const auto it = active_by_default_.find(target->value.substr(5));
-        if (it != active_by_default_.end() && it->second) {
+        if (it != top_level_.end() && it->second.active) {
             note(Code::MIGRATE_CONTINUE_RESTART, type->value_at, {target->value}, path + "/@Type");
             type->value = "RESTART";
         }
