@@ -62,6 +62,8 @@
 //       RESTART, INFOTEXT and LOADURL, which HOOPS ignores, get a '$' (a
 //       user-defined type, which the runtime ignores too) (MIGRATE_NOT_USED,
 //       §3, §8.3).
+//   R19 a leading letter other than 'l' on a scale or colour key ('[d 1 0 0]'), which HOOPS
+//       ignores, is dropped (MIGRATE_NOT_USED, §4.4, §4.5).
 // Refused (HOOPS_SYNTAX): a second top-level element, a tab or line break
 // between two numbers of a key (HOOPS reads one number, §1.4), list items in a known
 // element that holds none, and a bracketed key without a number, on which
@@ -240,6 +242,7 @@ private:
     void literal_text(const Element& e, const std::string& path);
     void integers(Element& e, const std::string& path);
     void not_used(Element& e, const std::string& path);
+    void linear_letters(Element& e, const std::string& path);
     void animation(Element& e, const std::string& path, const Element* parent, long long parent_loop);
     void pivot(Element& e, const std::string& path);
     void quaternion_keys(Element& e, const std::string& path);
@@ -348,6 +351,27 @@ void Rewriter::not_used(Element& e, const std::string& path) {
               "HOOPS ignores it; a '$' type is user-defined, which the format hands to the host and does not act on"},
              path + "/@Type");
         type->value = "$" + type->value;
+    }
+}
+
+// R19: HOOPS tolerates one leading letter on a scale or colour key and
+// ignores it (§4.4, §4.5); here 'd', 'b' and 't' would change the curve
+// ('l' is kept: it says what both play).
+void Rewriter::linear_letters(Element& e, const std::string& path) {
+    if (e.name != "ScaleInterpolator" && e.name != "ColorInterpolator") return;
+    for (Item& it : e.items) {
+        const std::string_view t = it.text;
+        const std::size_t letter = t.find_first_not_of(' ', 1);
+        if (!t.starts_with('[') || letter == std::string_view::npos || letter + 1 >= t.size() || t[letter + 1] != ' ' ||
+            std::string_view("tbdc").find(t[letter]) == std::string_view::npos) {
+            continue;
+        }
+        std::string out = "[" + std::string(t.substr(t.find_first_not_of(' ', letter + 1)));
+        note(Code::MIGRATE_NOT_USED, it.at,
+             {"the key '" + shortened(it.text) + "'", shortened(out),
+              "HOOPS ignores one leading letter on scale and colour keys, which it always plays linearly"},
+             path);
+        it.text = std::move(out);
     }
 }
 
@@ -843,6 +867,7 @@ bool Rewriter::element(Element& e, const std::string& path, const Element* paren
         if (e.name == "TargetObject") pivot(e, path);
         extra_keys(e, path, parent);
         leading_signs(e, path);
+        linear_letters(e, path);
         if (e.name == "QuatRotInterpolator" && parent != nullptr && parent->name == "Animation" &&
             !parent_is_nested_) {
             sign_fix(e, path);
