@@ -54,3 +54,8 @@ set_tests_properties(cli.migrate_in_place PROPERTIES DEPENDS cli.migrate_in_plac
 set_tests_properties(cli.migrate_in_place_backup cli.migrate_in_place_result cli.migrate_in_place_backup_exists
                      PROPERTIES DEPENDS cli.migrate_in_place)
 set_tests_properties(cli.migrate_in_place_backup_exists PROPERTIES DEPENDS "cli.migrate_in_place_backup;cli.migrate_in_place_result")
+
+# A migrated file plays as HOOPS, and still starts its loop after tick 0: lint --hoops (P8) keeps
+# saying that HOOPS would play such a well-formed file with dead time.
+hsfanim_cli_test(lint_hoops_migrated_loop EXIT 0 MATCH "loop_late_start.xml:15:15: warning: HOOPS plays this differently: a looping Timeline that starts at tick 10"
+                 ARGS lint --hoops --no-source ${hoops}/semantics/loop_late_start.xml)
