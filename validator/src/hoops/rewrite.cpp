@@ -37,7 +37,8 @@
 //       smallest tick, and R11b drops those left over (MIGRATE_TIMELINE_ORDER,
 //       §5).
 //   R14 an Animation with an interpolator that needs a target, and no Target
-//       of its own, gets "TOB:" of a TargetObject alias without a Path, added
+//       of its own (or an HKEY: one, which HOOPS does not implement, §7.1),
+//       gets "TOB:" of a TargetObject alias without a Path, added
 //       first in the root: HOOPS inherits no target (neither the parent
 //       animation's nor the enclosing TargetObject's) and so applies it to
 //       nothing (MIGRATE_NO_TARGET, §3.4, §7.4, §13.7; DECISIONS §2, §5.5).
@@ -665,7 +666,10 @@ void Rewriter::timeline_order(Element& e, const std::string& path) {
 
 // R14
 void Rewriter::no_target(Element& e, const std::string& path, const Element* parent) {
-    if (const Attribute* t = e.attribute("Target"); t != nullptr && !t->value.empty()) return;
+    const Attribute* target = e.attribute("Target");
+    // HKEY: is documented, but HOOPS resolves it to nothing (§7.1).
+    const bool hkey = target != nullptr && target->value.starts_with("HKEY:");
+    if (target != nullptr && !target->value.empty() && !hkey) return;
     const bool needs = std::any_of(e.children.begin(), e.children.end(), [](const Element& c) {
         return one_of(c.name, kListElements) && !one_of(c.name, kNoTarget);
     });
@@ -687,7 +691,8 @@ void Rewriter::no_target(Element& e, const std::string& path, const Element* par
         }
     }
     no_target_used_ = true;
-    const std::string why = parent != nullptr && parent->name == "Animation"
+    const std::string why = hkey ? " that HOOPS resolves ('" + target->value + "': it does not implement HKEY: targets)"
+                            : parent != nullptr && parent->name == "Animation"
                                 ? " of its own (HOOPS does not inherit the parent animation's)"
                             : parent != nullptr && parent->name == "TargetObject"
                                 ? " of its own (HOOPS does not apply the enclosing TargetObject)"
