@@ -137,6 +137,18 @@ TEST_CASE("rt: CRC-32C") {
     }
 }
 
+TEST_CASE("rt: CRC-32C of lengths that the joined streams split (3 x 256 and 3 x 8192 bytes)") {
+    std::vector<std::uint8_t> bytes(2 * 3 * 8192 + 3 * 256 + 100);
+    std::uint32_t x = 1;
+    for (std::uint8_t& b : bytes) b = static_cast<std::uint8_t>((x = x * 1664525U + 1013904223U) >> 24);
+    for (const std::size_t n : {std::size_t{767}, std::size_t{768}, std::size_t{769}, std::size_t{3 * 256 + 8 * 5 + 3},
+                                std::size_t{3 * 8192 - 1}, std::size_t{3 * 8192}, std::size_t{3 * 8192 + 3 * 256 + 1},
+                                bytes.size() - 1, bytes.size()}) {
+        const std::size_t start = n < bytes.size() ? 1 : 0;  // one unaligned start
+        CHECK_MESSAGE(rt::crc32c(bytes.data() + start, n) == crc32c_reference(bytes.data() + start, n), n);
+    }
+}
+
 TEST_CASE("rt: every truncation and every appended byte is refused before the verifier") {
     const auto bytes = rt_test::compile(kDoc);
     for (std::size_t n = 0; n < bytes.size(); ++n) {
