@@ -92,6 +92,60 @@ bool in_enum(E e, E max) {
 
 fbs::uoffset_t u(std::size_t i) { return static_cast<fbs::uoffset_t>(i); }
 
+// Fast passes over whole vectors. Each answers "is every item fine?" with
+// branch-free arithmetic that the compiler vectorises (the items of a .hsfa
+// are most of its bytes, and a branch per item cost several times the
+// checksum); only when one says no do the checks below walk the items one by
+// one to name the first fault, so the messages are those of the item checks.
+
+// Whether every float is within max_key_value (so finite too).
+bool all_key_values_in_range(const float* v, std::size_t n) {
+    unsigned bad = 0;
+    for (std::size_t i = 0; i < n; ++i) bad |= key_value_in_range(v[i]) ? 0U : 1U;
+    return bad == 0;
+}
+
+// Whether every quaternion of n floats (4 each) is a unit one (unit() below).
+bool all_unit_quaternions(const float* v, std::size_t n) {
+    unsigned bad = 0;
+    for (std::size_t q = 0; q + 3 < n; q += 4) {
+        bad |= unit(v[q], v[q + 1], v[q + 2], v[q + 3]) ? 0U : 1U;
+    }
+    return bad == 0;
+}
+
+// T1 of plain ticks: every tick below 2^31 and above the previous one.
+bool ticks_increase(const std::uint32_t* t, std::size_t n) {
+    if (n == 0) return true;
+    unsigned bad = t[0] > max_time ? 1U : 0U;
+    for (std::size_t k = 1; k < n; ++k) bad |= (t[k] > max_time ? 1U : 0U) | (t[k] <= t[k - 1] ? 1U : 0U);
+    return bad == 0;
+}
+
+// T1 of any ticks (T3 checked), read through Ticks (a 64-bit load per
+// packed tick).
+bool ticks_increase(const Ticks& ticks) {
+    const std::size_t n = ticks.size();
+    unsigned bad = 0;
+    std::uint32_t prev = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t t = ticks[k];
+        bad |= (t > max_time ? 1U : 0U) | (k > 0 && t <= prev ? 1U : 0U);
+        prev = t;
+    }
+    return bad == 0;
+}
+
+// Whether every modifier has a known curve and known flags.
+bool all_modifiers_known(const fbs::Vector<const fb::Modifier*>* m) {
+    unsigned bad = 0;
+    for (std::size_t k = 0; k < len(m); ++k) {
+        const fb::Modifier* x = m->Get(u(k));
+        bad |= (in_enum(x->curve(), fb::Curve::MAX) && (x->flags() & ~fb::KeyFlags::ANY) == fb::KeyFlags::NONE) ? 0U : 1U;
+    }
+    return bad == 0;
+}
+
 // The schema's invariants; the first broken one is written to `error`.
 class Invariants {
 public:
@@ -142,7 +196,8 @@ private:
                    const char* what, std::size_t i) {
         if (m != nullptr && m->size() != n) return fail("T2/I3: %s %zu has %u modifiers for %zu items", what, i, m->size(), n);
         if (tcb != nullptr && tcb->size() != n) return fail("T2/I3: %s %zu has %u TCB entries for %zu items", what, i, tcb->size(), n);
-        for (std::size_t k = 0; k < len(m); ++k) {
+        const bool known = all_modifiers_known(m);
+        for (std::size_t k = 0; k < len(m) && !known; ++k) {
             const fb::Modifier* x = m->Get(u(k));
             if (!in_enum(x->curve(), fb::Curve::MAX) || (x->flags() & ~fb::KeyFlags::ANY) != fb::KeyFlags::NONE) {
                 return fail("E1: %s %zu has an unknown modifier", what, i);
@@ -198,7 +253,9 @@ private:
             if (!packed_ticks(*t, i)) return false;
             const Ticks ticks(*t);
             if (ticks.empty()) return fail("T1: timeline %zu has no ticks", i);
-            for (std::uint32_t k = 0; k < ticks.size(); ++k) {
+            const bool increase = t->tick_count() != 0 ? ticks_increase(ticks)
+                                                       : ticks_increase(t->ticks()->data(), t->ticks()->size());
+            for (std::uint32_t k = 0; k < ticks.size() && !increase; ++k) {
                 if (ticks[k] > max_time) return fail("T1: timeline %zu has a tick of 2^31 or more", i);
                 if (k > 0 && ticks[k] <= ticks[k - 1]) return fail("T1: timeline %zu has ticks that do not increase", i);
             }
@@ -337,7 +394,8 @@ private:
                 if (len(ip->values()) != items || ip->strings() != nullptr) {
                     return fail("I2: interpolator %zu does not have %llu values", i, static_cast<unsigned long long>(items));
                 }
-                for (fbs::uoffset_t v = 0; v < ip->values()->size(); ++v) {
+                const bool in_range = all_key_values_in_range(ip->values()->data(), ip->values()->size());
+                for (fbs::uoffset_t v = 0; v < ip->values()->size() && !in_range; ++v) {
                     if (!finite(ip->values()->Get(v))) return fail("I5: interpolator %zu has a value that is not finite", i);
                     if (!key_value_in_range(ip->values()->Get(v))) {
                         return fail("interpolator %zu has a key value beyond %g in magnitude", i, double{max_key_value});
@@ -345,7 +403,8 @@ private:
                 }
                 if (kind == fb::InterpolatorKind::QuatRot) {
                     const auto* v = ip->values();
-                    for (fbs::uoffset_t q = 0; q + 3 < v->size(); q += 4) {
+                    const bool units = all_unit_quaternions(v->data(), v->size());
+                    for (fbs::uoffset_t q = 0; q + 3 < v->size() && !units; q += 4) {
                         if (!unit(v->Get(q), v->Get(q + 1), v->Get(q + 2), v->Get(q + 3))) {
                             return fail("interpolator %zu has a quaternion that is not a unit one", i);
                         }

@@ -1,6 +1,7 @@
 // Reading ticks (hsfanim/rt/ticks.h; the encoding is schema/hsfanim.fbs's
-// "Packed ticks"). Plain ticks are read in place; packed ones with the bit
-// reader that quantized and decimal keys use.
+// "Packed ticks"). Plain ticks are read in place; packed ones a 64-bit load
+// each (inline, in ticks.h), the last few with the bit reader that quantized
+// and decimal keys use.
 #include "hsfanim/rt/ticks.h"
 
 #include "hsfanim/fb/hsfanim_generated.h"
@@ -33,10 +34,7 @@ Ticks Ticks::packed(const std::uint8_t* keys, std::uint32_t count, std::uint32_t
     return t;
 }
 
-std::uint32_t Ticks::operator[](std::size_t j) const {
-    if (plain_ != nullptr) return plain_[j];
-    return base_ + layout::read_bits(packed_, std::uint64_t{j} * bits_, bits_);
-}
+std::uint32_t Ticks::packed_tail(std::uint64_t pos) const { return base_ + layout::read_bits(packed_, pos, bits_); }
 
 std::size_t Ticks::lower_bound(std::size_t first, double r) const {
     std::size_t lo = first, hi = count_;

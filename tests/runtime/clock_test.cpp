@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 namespace rt = hsfanim::rt;
 using doctest::Approx;
@@ -160,4 +161,26 @@ TEST_CASE("rt: packed ticks read and search as plain ones (schema: Packed ticks)
         CHECK(a.f == b.f);
     }
     CHECK(rt::time_of(t, 1.5) == rt::time_of(plain, 1.5));
+}
+
+TEST_CASE("rt: packed ticks of every width read as their bits, up to the stream's last byte") {
+    // A stream of exactly ceil(count * bits / 8) bytes, as T3 requires: the
+    // reader loads 8 bytes at a time where they lie inside it, bytes at the end.
+    for (unsigned bits = 1; bits <= 32; ++bits) {
+        const std::uint32_t count = 37;
+        std::vector<std::uint8_t> packed((std::uint64_t{count} * bits + 7) / 8);
+        std::vector<std::uint32_t> want(count);
+        std::uint64_t x = 0x9e3779b97f4a7c15ULL * bits;
+        for (std::uint32_t j = 0; j < count; ++j) {
+            x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+            const std::uint32_t v = static_cast<std::uint32_t>(x >> 32) & static_cast<std::uint32_t>((std::uint64_t{1} << bits) - 1);
+            want[j] = 5 + v;
+            for (unsigned b = 0; b < bits; ++b) {
+                const std::uint64_t at = std::uint64_t{j} * bits + b;
+                if (((v >> b) & 1U) != 0) packed[at / 8] = static_cast<std::uint8_t>(packed[at / 8] | (1U << (at % 8)));
+            }
+        }
+        const rt::Ticks t = rt::Ticks::packed(packed.data(), count, 5, bits);
+        for (std::uint32_t j = 0; j < count; ++j) CHECK_MESSAGE(t[j] == want[j], "bits " << bits << " tick " << j);
+    }
 }

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
 
 namespace hsfanim::fb {
@@ -35,8 +36,19 @@ public:
 
     [[nodiscard]] std::size_t size() const { return count_; }
     [[nodiscard]] bool empty() const { return count_ == 0; }
-    /// Tick j. Precondition: j < size().
-    [[nodiscard]] std::uint32_t operator[](std::size_t j) const;
+    /// Tick j. Precondition: j < size(). Inline: the player's locate and the
+    /// verifier read ticks one by one, millions of them in a large program.
+    [[nodiscard]] std::uint32_t operator[](std::size_t j) const {
+        if (plain_ != nullptr) return plain_[j];
+        // One 64-bit load where 8 bytes remain in the stream (T3: exactly
+        // ceil(size() * bits / 8) bytes; bits <= 32 from a bit within a byte
+        // fit in 39 bits), a byte reader for the last few ticks.
+        const std::uint64_t pos = std::uint64_t{j} * bits_;
+        if ((pos >> 3) + 8 > (std::uint64_t{count_} * bits_ + 7) / 8) return packed_tail(pos);
+        std::uint64_t word;
+        std::memcpy(&word, packed_ + (pos >> 3), sizeof word);
+        return base_ + static_cast<std::uint32_t>((word >> (pos & 7U)) & ((std::uint64_t{1} << bits_) - 1U));
+    }
     /// The smallest j in [first, size()) with tick j >= r, or size(): a
     /// binary search, O(log size()).
     [[nodiscard]] std::size_t lower_bound(std::size_t first, double r) const;
@@ -44,6 +56,8 @@ public:
     [[nodiscard]] std::uint32_t back() const { return (*this)[count_ - 1]; }
 
 private:
+    [[nodiscard]] std::uint32_t packed_tail(std::uint64_t pos) const;  // the tick at bit `pos`, byte by byte
+
     const std::uint32_t* plain_ = nullptr;
     const std::uint8_t* packed_ = nullptr;
     std::uint32_t count_ = 0;
