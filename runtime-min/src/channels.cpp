@@ -204,11 +204,8 @@ double velocity_spline(const Anim& a, std::uint32_t k, double f, Curve curve) {
 // velocity curve (DECISIONS §3.3): `ea` always; its curve (`d`, `b`, `t`)
 // only where the key segment has a curve of its own, since elsewhere that
 // curve is the keys' space curve (modifier above) and acts there instead.
-bool segment_at(const Player::State& s, const Channel& c, double position, std::uint32_t& hint, KeySegment& ks) {
+KeySegment segment_at(const Player::State& s, const Channel& c, TimelinePos tp) {
     const Anim& a = s.anims[c.animation];
-    TimelinePos tp = locate(a.ticks, position, hint);
-    if (tp.before) return false;
-    hint = tp.k;
     if (a.tl_mods != nullptr && tp.k + 1 < a.ticks.size()) {
         const fb::Modifier m = a.tl_mods[tp.k];
         if (has(m, KeyFlags::Ease)) tp.f = ease(tp.f);
@@ -220,8 +217,46 @@ bool segment_at(const Player::State& s, const Channel& c, double position, std::
             if (own_curve && m.curve() != Curve::Discrete) tp.f = velocity_spline(a, tp.k, tp.f, m.curve());
         }
     }
-    ks = key_segment(tp.x(), c.ip->key_count(), c.ip->keys_per_tick());
-    return true;
+    return key_segment(tp.x(), c.key_count, c.keys_per_tick);
+}
+
+// numeric() on the linear paths (no modifiers: linear, no ease), reading
+// keys k and k + 1 once per segment.
+void linear(Channel& c, KeySegment ks, double* out) {
+    const std::uint32_t m = c.key_count;
+    if (ks.last || m == 1) {
+        const Key key = key_value(c, ks.last ? std::min(ks.k, m - 1) : 0);
+        for (std::uint32_t i = 0; i < 3; ++i) out[i] = key.v[i];
+        return;
+    }
+    if (c.segment != ks.k) {
+        // Forward playback moves to the next segment: its first key is the last one's end.
+        float f[max_key_floats];
+        if (c.segment != none && c.segment + 1 == ks.k) {
+            std::copy(c.to, c.to + 3, c.from);
+        } else {
+            c.keys.read(ks.k, f);
+            std::copy(f, f + 3, c.from);
+        }
+        c.keys.read(ks.k + 1, f);
+        std::copy(f, f + 3, c.to);
+        c.segment = ks.k;
+    }
+    for (std::uint32_t i = 0; i < 3; ++i) out[i] = c.from[i] + ks.s * (double{c.to[i]} - c.from[i]);
+}
+
+// quaternion() on the slerp path (no modifiers: slerp, no ease, no spins),
+// preparing each segment's slerp once.
+Quat turn(Channel& c, KeySegment ks) {
+    const std::uint32_t m = c.key_count;
+    if (ks.last || m == 1) return key_quat(c, ks.last ? std::min(ks.k, m - 1) : 0);
+    if (c.segment != ks.k) {
+        const Quat from = c.segment != none && c.segment + 1 == ks.k ? c.next : key_quat(c, ks.k);
+        c.next = key_quat(c, ks.k + 1);
+        c.turn = prepare_slerp(from, c.next);
+        c.segment = ks.k;
+    }
+    return slerp(c.turn, ks.s);
 }
 
 Vec3 v3(const double* d) { return {static_cast<float>(d[0]), static_cast<float>(d[1]), static_cast<float>(d[2])}; }
@@ -271,20 +306,40 @@ void capture(Player::State& s, Channel& c) {
 
 }  // namespace
 
+Path channel_path(const Anim& a, const Channel& c) {
+    if (c.mods != nullptr || a.tl_mods != nullptr || c.target == none) return Path::general;
+    switch (c.ip->kind()) {
+        case InterpolatorKind::Pos: return c.ip->follow_path() ? Path::general : Path::linear_pos;
+        case InterpolatorKind::Scale: return Path::linear_scale;
+        case InterpolatorKind::QuatRot: return Path::slerp;
+        default: return Path::general;
+    }
+}
+
 Vec3 sample_position(const Player::State& s, const Channel& c, double tick) {
-    std::uint32_t hint = 0;
-    KeySegment ks;
     double p[3] = {0, 0, 0};
-    if (segment_at(s, c, tick, hint, ks)) numeric(s, c, ks, p, 3);
+    const TimelinePos tp = locate(s.anims[c.animation].ticks, tick);
+    if (!tp.before) numeric(s, c, segment_at(s, c, tp), p, 3);
     return v3(p);
 }
 
-void evaluate_channel(Player::State& s, Channel& c, double position, bool at_end) {
-    KeySegment ks;
-    if (!segment_at(s, c, position, c.hint, ks)) return;
-    if (at_end) ks = KeySegment{c.ip->key_count() - 1, 1, true};
-    capture(s, c);
+void evaluate_channel(Player::State& s, Channel& c, const TimelinePos& tp, double position, bool at_end) {
+    KeySegment ks = segment_at(s, c, tp);
+    if (at_end) ks = KeySegment{c.key_count - 1, 1, true};
     TargetState* t = c.target == none ? nullptr : &s.targets[c.target];
+    // The common paths: what the switch below does for them, without its lookups.
+    if (c.path != Path::general) {
+        if (c.path == Path::slerp) {
+            t->rotation = turn(c, ks);
+        } else {
+            double v[3];
+            linear(c, ks, v);
+            (c.path == Path::linear_pos ? t->translation : t->scale) = v3(v);
+        }
+        if (c.camera != fb::CameraRole::None) camera_apply(s, c, *t);
+        return;
+    }
+    capture(s, c);
     AnimationState& out = s.out[c.animation];
     const std::uint32_t m = c.ip->key_count();
     const std::uint32_t step_key = ks.last ? m - 1 : ks.k;

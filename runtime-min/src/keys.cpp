@@ -12,6 +12,7 @@
 // never needs: Q4), all in double, each component rounded to float once.
 #include "hsfanim/rt/keys.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -92,15 +93,21 @@ KeyReader KeyReader::decimal(const std::uint8_t* packed, const std::int32_t* bas
     r.stride_ = stride;
     r.digits_ = digits;
     for (std::uint32_t i = 0; i < stride; ++i) r.record_bits_ += widths[i];
+    if (stride <= 4) {
+        std::copy(base, base + stride, r.near_base_);
+        std::copy(widths, widths + stride, r.near_widths_);
+    }
     return r;
 }
 
 void KeyReader::read(std::uint32_t key, float* out) const {
     if (base_ != nullptr) {
+        const std::int32_t* base = stride_ <= 4 ? near_base_ : base_;
+        const std::uint8_t* widths = stride_ <= 4 ? near_widths_ : widths_;
         std::uint64_t at = std::uint64_t{key} * record_bits_;
         for (std::uint32_t i = 0; i < stride_; ++i) {
-            out[i] = decimal_value(base_[i], digits_, layout::read_bits(packed_, at, widths_[i]));
-            at += widths_[i];
+            out[i] = decimal_value(base[i], digits_, layout::read_bits(packed_, at, widths[i]));
+            at += widths[i];
         }
         return;
     }
@@ -129,6 +136,15 @@ void KeyReader::read(std::uint32_t key, float* out) const {
     }
     const double l = std::sqrt(std::fmax(0.0, 1.0 - sum));
     out[largest] = static_cast<float>(negative ? -l : l);
+}
+
+void KeyReader::prefetch(std::uint32_t key) const {
+    if (bits_ == 0 && base_ == nullptr) {
+        if (values_ != nullptr) __builtin_prefetch(values_ + std::uint64_t{key} * stride_);
+        return;
+    }
+    const std::uint64_t bits = base_ != nullptr ? record_bits_ : quant_record_bits(quaternion_, stride_, bits_);
+    if (packed_ != nullptr) __builtin_prefetch(packed_ + std::uint64_t{key} * bits / 8);
 }
 
 std::uint32_t key_stride(const Program& program, std::uint32_t interpolator) {

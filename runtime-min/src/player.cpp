@@ -40,22 +40,24 @@ using flatbuffers::uoffset_t;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-double first_tick(const Anim& a) { return a.ticks.empty() ? 0 : a.ticks[0]; }
+double first_tick(const Anim& a) { return a.first; }
 
 // The relative tick at which the last cycle ends (clock.h phase).
-double total_length(const Anim& a) {
-    const std::uint32_t loop = a.a->loop();
+double total_length(const Anim& a) { return a.total; }
+
+double compute_total_length(const Anim& a) {
+    const std::uint32_t loop = a.loop;
     const double start = first_tick(a);
     const double length = a.length - start;
     if (loop == 1 && length > 0) return inf;
-    const double cycle = a.a->rloop() ? 2 * length : length;
+    const double cycle = a.rloop ? 2 * length : length;
     return start + (loop == 0 ? 1.0 : static_cast<double>(loop)) * std::max(0.0, cycle);
 }
 
 bool clock_runs(const Player::State& s, std::uint32_t i) {
     // An animation's clock runs when it is scheduled and every ancestor has started.
     if (!s.anims[i].scheduled) return false;
-    for (std::int32_t j = s.anims[i].a->parent(); j >= 0; j = s.anims[static_cast<std::size_t>(j)].a->parent()) {
+    for (std::int32_t j = s.anims[i].parent; j >= 0; j = s.anims[static_cast<std::size_t>(j)].parent) {
         const Anim& p = s.anims[static_cast<std::size_t>(j)];
         if (!p.scheduled || p.wait > 0) return false;
     }
@@ -78,19 +80,55 @@ void subtree(Player::State& s, std::uint32_t i, F f) {
 
 void reset_channels(Player::State& s, std::uint32_t anim) {
     Anim& a = s.anims[anim];
-    for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) {
-        s.channels[c].captured = false;
-        s.channels[c].hint = 0;
+    a.hint = 0;
+    for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) s.channels[c].captured = false;
+}
+
+// Pass 1 of an evaluation: where every animation is, before any channel is
+// evaluated (nothing a channel writes changes it).
+void locate_all(Player::State& s) {
+    for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
+        Anim& a = s.anims[i];
+        a.runs = clock_runs(s, i) && a.wait <= 0 && !a.finished;
+        a.ph = phase(a.runs || a.evaluate_once ? a.r : -1, a.ticks, a.length, a.loop, a.rloop, a.accel, a.decel);
+        a.located = false;
+        if (!a.ph.started || !a.has_timeline) continue;
+        // The channels share the timeline and the position: one locate for all.
+        a.tp = locate(a.ticks, a.ph.position, a.hint);
+        if (a.tp.before) continue;
+        a.hint = a.tp.k;
+        a.located = true;
     }
 }
 
+// Asks the cache for the key records that the channels of animation `i` on
+// the common paths will read on entering a new segment. Pass 2 asks this a
+// few animations ahead of the one it evaluates: in a large program those
+// loads are random and were most of a seek's time; asked for early, they
+// overlap instead of each waiting for the one before.
+void prefetch_keys(const Player::State& s, std::size_t i) {
+    if (i >= s.anims.size() || !s.anims[i].located) return;
+    const Anim& a = s.anims[i];
+    for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) {
+        const Channel& ch = s.channels[c];
+        if (ch.path == Path::general) continue;
+        const KeySegment ks = key_segment(a.tp.x(), ch.key_count, ch.keys_per_tick);
+        if (ks.last || ks.k == ch.segment) continue;
+        ch.keys.prefetch(ks.k);
+        ch.keys.prefetch(ks.k + 1);
+    }
+}
+
+constexpr std::size_t prefetch_ahead = 8;  // animations
+
 void evaluate(Player::State& s) {
+    locate_all(s);
+    for (std::size_t i = 0; i < prefetch_ahead; ++i) prefetch_keys(s, i);
     for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
+        prefetch_keys(s, i + prefetch_ahead);
         Anim& a = s.anims[i];
         AnimationState& o = s.out[i];
-        const bool runs = clock_runs(s, i) && a.wait <= 0 && !a.finished;
-        const Phase ph = phase(runs || a.evaluate_once ? a.r : -1, a.ticks, a.length, a.a->loop(), a.a->rloop(),
-                               a.a->accel_time(), a.a->decel_time());
+        const Phase& ph = a.ph;
         o.scheduled = a.scheduled && !a.finished;
         o.finished = a.finished;
         o.tick = a.r;
@@ -99,19 +137,17 @@ void evaluate(Player::State& s) {
             continue;
         }
         o.position = ph.position;
-        o.running = runs && a.r >= first_tick(a);
+        o.running = a.runs && a.r >= first_tick(a);
         a.evaluate_once = false;
-        if (a.a->timeline() < 0) continue;
+        if (!a.located) continue;
         for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) {
-            evaluate_channel(s, s.channels[c], ph.position, ph.finished && !a.a->rloop());
+            evaluate_channel(s, s.channels[c], a.tp, ph.position, ph.finished && !a.rloop);
         }
     }
     for (std::size_t t = 0; t < s.targets.size(); ++t) {
         TargetState& ts = s.targets[t];
         if (ts.matrix_key) continue;
-        const fb::Vec3* p = s.doc->targets()->Get(static_cast<uoffset_t>(t))->pivot();
-        const Vec3 pivot = p == nullptr ? Vec3{} : Vec3{p->x(), p->y(), p->z()};
-        ts.matrix = compose(ts.translation, ts.rotation, ts.scale, pivot);
+        ts.matrix = compose(ts.translation, ts.rotation, ts.scale, s.pivots[t]);
     }
 }
 
@@ -299,9 +335,11 @@ std::optional<Player> Player::create(const Program& program) {
     const std::uint32_t nt = program.target_count();
     const std::uint32_t na = program.animation_count();
     s->targets.resize(nt);
+    s->pivots.resize(nt);
     for (std::uint32_t t = 0; t < nt; ++t) {
         const fb::Target* ft = d.targets()->Get(t);
         TargetState& ts = s->targets[t];
+        if (const fb::Vec3* p = ft->pivot()) s->pivots[t] = {p->x(), p->y(), p->z()};
         if (const fb::Quat* q = ft->rotation()) ts.rotation = {q->x(), q->y(), q->z(), q->w()};
         if (const fb::Vec3* v = ft->scale()) ts.scale = {v->x(), v->y(), v->z()};
     }
@@ -324,18 +362,29 @@ std::optional<Player> Player::create(const Program& program) {
             if (tl->modifiers() != nullptr) a.tl_mods = tl->modifiers()->Get(0);
             if (tl->tcb() != nullptr) a.tl_tcb = tl->tcb()->Get(0);
             a.length = a.ticks.back();
+            a.first = a.ticks[0];
         }
+        a.parent = fa->parent();
+        a.loop = fa->loop();
+        a.rloop = fa->rloop();
+        a.has_timeline = fa->timeline() >= 0;
+        a.accel = fa->accel_time();
+        a.decel = fa->decel_time();
         for (std::uint32_t k = 0; k < fa->interpolator_count(); ++k, ++c) {
             Channel& ch = s->channels[c];
             ch.animation = i;
             ch.ip = d.interpolators()->Get(fa->first_interpolator() + k);
             if (ch.ip->modifiers() != nullptr) ch.mods = ch.ip->modifiers()->Get(0);
             ch.keys = KeyReader(*ch.ip);
+            ch.key_count = ch.ip->key_count();
+            ch.keys_per_tick = ch.ip->keys_per_tick();
             ch.target = fa->target() < 0 ? none : static_cast<std::uint32_t>(fa->target());
             if (ch.target != none) ch.camera = d.targets()->Get(ch.target)->camera();
             const double last = time_of(a.ticks, static_cast<double>(ch.ip->key_count() - 1) / ch.ip->keys_per_tick());
             a.length = std::max(a.length, last);
         }
+        a.total = compute_total_length(a);
+        for (std::uint32_t k = a.first_channel; k < c; ++k) s->channels[k].path = channel_path(a, s->channels[k]);
     }
     // The channels of each target, in channel order.
     std::vector<std::uint32_t> by_target(nc);
@@ -433,7 +482,8 @@ void Player::seek(double tick) {
     for (ColorState& c : s.colors) c.set = false, c.rgb = {};
     for (TrailState& t : s.trails) t.first = t.last = 0;
     for (AnimationState& o : s.out) o = AnimationState{};
-    for (Channel& c : s.channels) c.captured = false, c.hint = 0;
+    for (Channel& c : s.channels) c.captured = false;
+    for (Anim& a : s.anims) a.hint = 0;
     s.pending_count = 0;
     s.depth = 0;
     schedule_initial(s);

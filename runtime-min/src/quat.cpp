@@ -50,17 +50,33 @@ Qd expq(const Qd& q) {
     return {q.x * k, q.y * k, q.z * k, std::cos(theta)};
 }
 
-Qd slerpd(const Qd& a, Qd b, double s, bool flip, double lerp_above) {
+// A slerp is prepared once per pair of quaternions (the flip, the angle and
+// its sine) and evaluated per s; slerpd is the two together, so a prepared
+// segment gives exactly what slerp gives.
+Slerp prepare(const Qd& a, Qd b, bool flip, double lerp_above) {
     double c = dotd(a, b);
     if (flip && c < 0) {
         b = scaled(b, -1);
         c = -c;
     }
-    if (std::fabs(c) >= lerp_above) return normd(add(scaled(a, 1 - s), scaled(b, s)));
-    const double omega = std::acos(std::fmax(-1.0, std::fmin(1.0, c)));
-    const double sn = std::sin(omega);
-    return add(scaled(a, std::sin((1 - s) * omega) / sn), scaled(b, std::sin(s * omega) / sn));
+    Slerp p;
+    p.a[0] = a.x, p.a[1] = a.y, p.a[2] = a.z, p.a[3] = a.w;
+    p.b[0] = b.x, p.b[1] = b.y, p.b[2] = b.z, p.b[3] = b.w;
+    p.lerp = std::fabs(c) >= lerp_above;
+    if (!p.lerp) {
+        p.omega = std::acos(std::fmax(-1.0, std::fmin(1.0, c)));
+        p.sine = std::sin(p.omega);
+    }
+    return p;
 }
+
+Qd at(const Slerp& p, double s) {
+    const Qd a{p.a[0], p.a[1], p.a[2], p.a[3]}, b{p.b[0], p.b[1], p.b[2], p.b[3]};
+    if (p.lerp) return normd(add(scaled(a, 1 - s), scaled(b, s)));
+    return add(scaled(a, std::sin((1 - s) * p.omega) / p.sine), scaled(b, std::sin(s * p.omega) / p.sine));
+}
+
+Qd slerpd(const Qd& a, const Qd& b, double s, bool flip, double lerp_above) { return at(prepare(a, b, flip, lerp_above), s); }
 
 }  // namespace
 
@@ -75,7 +91,9 @@ Quat axis_angle(Vec3 axis, double degrees) {
     return f({axis.x * s, axis.y * s, axis.z * s, std::cos(h)});
 }
 
-Quat slerp(const Quat& a, const Quat& b, double s) { return f(slerpd(d(a), d(b), s, true, 0.9995)); }
+Slerp prepare_slerp(const Quat& a, const Quat& b) { return prepare(d(a), d(b), true, 0.9995); }
+Quat slerp(const Slerp& segment, double s) { return f(at(segment, s)); }
+Quat slerp(const Quat& a, const Quat& b, double s) { return slerp(prepare_slerp(a, b), s); }
 Quat slerp_no_flip(const Quat& a, const Quat& b, double s) { return f(slerpd(d(a), d(b), s, false, 0.95)); }
 
 Quat squad(const Quat& q0, const Quat& q1, const Quat& q2, const Quat& q3, double s) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hsfanim/fb/hsfanim_generated.h"
+#include "hsfanim/rt/clock.h"
 #include "hsfanim/rt/keys.h"
 #include "hsfanim/rt/ticks.h"
 #include "hsfanim/rt/player.h"
@@ -17,16 +18,35 @@ static_assert(FLATBUFFERS_LITTLEENDIAN, "runtime-min reads tick vectors in place
 
 namespace hsfanim::rt {
 
+/// How a channel plays. The common channels (a linear Pos or Scale, a
+/// slerped QuatRot: no modifiers of their own, none on their timeline, no
+/// follow path) take a path that reads each key segment once (Channel::from,
+/// to) instead of every frame; it computes what the general path does, with
+/// the same arithmetic.
+enum class Path : std::uint8_t { general, linear_pos, linear_scale, slerp };
+
 struct Channel {
+    // Read every frame (first, so that a linear channel's frame touches one
+    // cache line of it, a slerped one's two or three).
+    Path path = Path::general;
+    fb::CameraRole camera = fb::CameraRole::None;  // the target's camera role (None for CAMERA too)
+    bool captured = false;      // key 0 '*': `start` holds the state at the first evaluation
     std::uint32_t animation = 0;
+    std::uint32_t key_count = 0;         // ip->key_count(), ip->keys_per_tick() (hot path: no vtable lookups)
+    std::uint32_t keys_per_tick = 1;
+    std::uint32_t target = none;
+    // The key segment read last (Path other than general): keys `segment` and
+    // segment + 1, or none before the first read. Keys never change, so it
+    // stays valid across seeks.
+    std::uint32_t segment = none;
+    float from[3] = {}, to[3] = {};  // linear paths
+    Slerp turn;                      // slerp path: keys `segment` to `next`
+    Quat next;
+    // Read by the general path, and on the others once per segment.
     const fb::Interpolator* ip = nullptr;
     const fb::Modifier* mods = nullptr;  // ip->modifiers() in place, or null (hot path: no vtable lookups)
     KeyReader keys;                      // the interpolator's numeric keys (stride 0: string keys)
-    std::uint32_t target = none;
     std::uint32_t slot = none;  // ColorState or TrailState index
-    std::uint32_t hint = 0;     // the timeline interval of the last evaluation
-    fb::CameraRole camera = fb::CameraRole::None;  // the target's camera role (None for CAMERA too)
-    bool captured = false;      // key 0 '*': `start` holds the state at the first evaluation
     float start[4] = {};
 };
 
@@ -37,6 +57,21 @@ struct Anim {
     const fb::Tcb* tl_tcb = nullptr;        // the timeline's entry TCB parameters in place, or null
     double length = 0;  // the tick of its last key (a cycle runs from ticks[0] to it)
     std::uint32_t first_channel = 0, channel_count = 0;
+    // Fields of `a` read every frame, copied at create: reading them through
+    // the buffer costs a vtable lookup and a cache miss per field.
+    std::int32_t parent = -1;
+    std::uint32_t loop = 0;
+    bool rloop = false;
+    bool has_timeline = false;
+    double accel = 0, decel = 0;
+    double first = 0;  // ticks[0] (0 without ticks)
+    double total = 0;  // the relative tick at which the last cycle ends (inf: loops forever)
+    std::uint32_t hint = 0;  // the timeline interval of the last evaluation (clock.h locate)
+    // Pass 1 of an evaluation (player.cpp locate_all), for pass 2.
+    bool runs = false;     // its clock runs, its delay is over, not finished
+    bool located = false;  // ph started, it has a timeline and tp is not before it
+    Phase ph;
+    TimelinePos tp;
     bool scheduled = false;
     double wait = 0;   // ticks before its clock runs
     double r = 0;      // relative tick
@@ -108,6 +143,7 @@ struct Player::State {
     ActionCallback callback = nullptr;
     void* user = nullptr;
     std::vector<std::uint32_t> string_target;  // Document.strings -> the target with that path, or none
+    std::vector<Vec3> pivots;                  // each target's pivot (0 0 0 when absent)
     int depth = 0;                             // nesting of sensor evaluations (DOACTION chains)
 };
 
@@ -121,7 +157,9 @@ bool anim_running(const Player::State& s, std::uint32_t anim);
 
 // channels.cpp
 /// `end`: the animation has finished forwards; every channel shows its last key.
-void evaluate_channel(Player::State& s, Channel& c, double position, bool end);
+void evaluate_channel(Player::State& s, Channel& c, const TimelinePos& tp, double position, bool end);
+/// The path channel `c` of animation `a` plays on (Player::create).
+Path channel_path(const Anim& a, const Channel& c);
 Vec3 sample_position(const Player::State& s, const Channel& c, double tick);
 
 // camera.cpp

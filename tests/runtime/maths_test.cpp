@@ -82,6 +82,22 @@ TEST_CASE("rt: slerp halfway between identity and 90 degrees about z is 45 degre
     CHECK(n.w == Approx(0.9238795));
 }
 
+TEST_CASE("rt: a prepared slerp gives exactly what slerp gives") {
+    const rt::Quat a{0.1F, -0.7F, 0.2F, 0.68F};
+    const rt::Quat far{-0.5F, 0.5F, 0.5F, -0.5F};         // dot < 0: the sign fix
+    const rt::Quat near{0.1001F, -0.7F, 0.2F, 0.6799F};  // dot >= 0.9995: the normalised lerp
+    for (const rt::Quat& b : {far, near, a}) {
+        const rt::Slerp p = rt::prepare_slerp(a, b);
+        for (const double s : {0.0, 0.125, 1.0 / 3, 0.5, 0.999, 1.0}) {
+            const rt::Quat x = rt::slerp(p, s), y = rt::slerp(a, b, s);
+            CHECK(x.x == y.x);
+            CHECK(x.y == y.y);
+            CHECK(x.z == y.z);
+            CHECK(x.w == y.w);
+        }
+    }
+}
+
 TEST_CASE("rt: axis-angle and extra spins") {
     const rt::Quat q = rt::axis_angle({0, 0, 1}, 90);
     CHECK(q.z == Approx(std::sqrt(0.5)));

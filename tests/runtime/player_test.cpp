@@ -396,3 +396,38 @@ TEST_CASE("rt: sub-targets, attribute and segment switches, trail changes are re
     p->advance_ticks(1);
     CHECK((t.changed & (rt::changed_attribute | rt::changed_segment | rt::changed_trail)) == 0);
 }
+
+TEST_CASE("rt: forward playback of linear and slerped channels is exactly a seek to the same tick") {
+    // The common channels read each key segment once (state.h Path): moving
+    // on by one segment, skipping segments, looping back and seeking back
+    // must all give what a fresh seek gives, to the bit.
+    Played p(doc("<Animation Name=\"a\" Target=\"SPATH:MODEL/box\" Loop=\"1\"><Timeline>0 2 3 7 8 12</Timeline>"
+                 "<PosInterpolator Name=\"p\">[0 0 0] [1 2 3] [4 -1 0.5] [2 2 2] [0 1 0] [3 3 3]</PosInterpolator>"
+                 "<QuatRotInterpolator Name=\"q\">[0 0 0 1] [0 0 0.7071068 0.7071068] [0 0 -0.7071068 -0.7071068] "
+                 "[0.5 0.5 0.5 0.5] [0.5 0.5 0.5000001 0.4999999] [0 1 0 0]</QuatRotInterpolator>"
+                 "<ScaleInterpolator Name=\"s\">[1 1 1] [2 2 2] [1 3 1] [0.5 0.5 0.5] [1 1 1] [2 1 2]</ScaleInterpolator>"
+                 "</Animation>\n"));
+    const auto same = [](const rt::TargetState& a, const rt::TargetState& b) {
+        return std::memcmp(&a.translation, &b.translation, sizeof a.translation) == 0 &&
+               std::memcmp(&a.rotation, &b.rotation, sizeof a.rotation) == 0 &&
+               std::memcmp(&a.scale, &b.scale, sizeof a.scale) == 0 &&
+               std::memcmp(a.matrix.m, b.matrix.m, sizeof a.matrix.m) == 0;
+    };
+    auto q = rt::Player::create(*p.program);
+    REQUIRE(q.has_value());
+    for (const double step : {0.25, 1.0, 3.0, 0.5}) {
+        p->seek(0);
+        for (double t = step; t < 40; t += step) {
+            p->advance_ticks(step);
+            q->seek(t);
+            CHECK_MESSAGE(same(p->target(0), q->target(0)), "step " << step << " tick " << t);
+        }
+    }
+    for (const double t : {30.0, 5.0, 4.5, 17.0, 0.0, 11.9}) {  // backwards and forwards on one player
+        q->seek(t);
+        auto r = rt::Player::create(*p.program);
+        REQUIRE(r.has_value());
+        r->seek(t);
+        CHECK_MESSAGE(same(q->target(0), r->target(0)), "tick " << t);
+    }
+}

@@ -76,6 +76,9 @@ public:
     /// Writes key `key` into out[0 .. stride()). Precondition: key < the
     /// interpolator's key_count.
     void read(std::uint32_t key, float* out) const;
+    /// Asks the cache for key `key`'s bytes, ahead of a read (a hint: no
+    /// effect but on time). Precondition: key < the interpolator's key_count.
+    void prefetch(std::uint32_t key) const;
 
 private:
     const float* values_ = nullptr;
@@ -84,6 +87,12 @@ private:
     const float* step_ = nullptr;
     const std::int32_t* base_ = nullptr;
     const std::uint8_t* widths_ = nullptr;
+    // Decimal keys of up to 4 components: base_ and widths_ copied here, so
+    // that a key read touches the packed record only (the player reads keys
+    // of thousands of channels a frame, and each of those small vectors cost
+    // a cache miss).
+    std::int32_t near_base_[4] = {};
+    std::uint8_t near_widths_[4] = {};
     std::uint32_t record_bits_ = 0;  // decimal: sum of widths_
     unsigned digits_ = 0;
     std::uint32_t stride_ = 0;

@@ -74,6 +74,18 @@ struct TcbParams {
 /// SLERP from a to b by s, taking the short way (b is negated when
 /// dot(a, b) < 0: the sign fix of §6.9); lerp when nearly equal.
 [[nodiscard]] Quat slerp(const Quat& a, const Quat& b, double s);
+/// A SLERP between two fixed quaternions, prepared once (the sign fix, the
+/// angle and its sine) for evaluation at many s:
+/// slerp(prepare_slerp(a, b), s) is exactly slerp(a, b, s).
+struct Slerp {
+    double a[4] = {0, 0, 0, 1};
+    double b[4] = {0, 0, 0, 1};
+    double omega = 0;
+    double sine = 0;
+    bool lerp = true;
+};
+[[nodiscard]] Slerp prepare_slerp(const Quat& a, const Quat& b);
+[[nodiscard]] Quat slerp(const Slerp& segment, double s);
 /// SLERP without the hemisphere flip; normalised lerp when |dot| >= 0.95
 /// (the inner slerps of squad, §6.9).
 [[nodiscard]] Quat slerp_no_flip(const Quat& a, const Quat& b, double s);
