@@ -324,7 +324,8 @@ Vec3 sample_position(const Player::State& s, const Channel& c, double tick) {
 }
 
 void evaluate_channel(Player::State& s, Channel& c, const TimelinePos& tp, double position, bool at_end) {
-    KeySegment ks = segment_at(s, c, tp);
+    // The common paths' segment was found when their keys were prefetched (player.cpp).
+    KeySegment ks = c.path == Path::general ? segment_at(s, c, tp) : c.at;
     if (at_end) ks = KeySegment{c.key_count - 1, 1, true};
     TargetState* t = c.target == none ? nullptr : &s.targets[c.target];
     // The common paths: what the switch below does for them, without its lookups.

@@ -101,18 +101,21 @@ void locate_all(Player::State& s) {
     }
 }
 
-// Asks the cache for the key records that the channels of animation `i` on
-// the common paths will read on entering a new segment. Pass 2 asks this a
-// few animations ahead of the one it evaluates: in a large program those
-// loads are random and were most of a seek's time; asked for early, they
-// overlap instead of each waiting for the one before.
-void prefetch_keys(const Player::State& s, std::size_t i) {
+// Finds the key segments of animation `i`'s channels on the common paths
+// and asks the cache for the key records they will read on entering a new
+// segment. Pass 2 calls this for every animation, a few ahead of the one it
+// evaluates: in a large program those loads are random and were most of a
+// seek's time; asked for early, they overlap instead of each waiting for
+// the one before.
+void prefetch_keys(Player::State& s, std::size_t i) {
     if (i >= s.anims.size() || !s.anims[i].located) return;
     const Anim& a = s.anims[i];
     for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) {
-        const Channel& ch = s.channels[c];
+        Channel& ch = s.channels[c];
         if (ch.path == Path::general) continue;
-        const KeySegment ks = key_segment(a.tp.x(), ch.key_count, ch.keys_per_tick);
+        // The common paths' key segment (no timeline modifiers: segment_at is
+        // key_segment), kept for evaluate_channel.
+        const KeySegment ks = ch.at = key_segment(a.tp.x(), ch.key_count, ch.keys_per_tick);
         if (ks.last || ks.k == ch.segment) continue;
         ch.keys.prefetch(ks.k);
         ch.keys.prefetch(ks.k + 1);

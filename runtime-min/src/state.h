@@ -39,6 +39,7 @@ struct Channel {
     // segment + 1, or none before the first read. Keys never change, so it
     // stays valid across seeks.
     std::uint32_t segment = none;
+    KeySegment at;                   // the segment of this evaluation (pass 1, player.cpp prefetch_keys)
     float from[3] = {}, to[3] = {};  // linear paths
     Slerp turn;                      // slerp path: keys `segment` to `next`
     Quat next;
