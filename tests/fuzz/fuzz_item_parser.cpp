@@ -44,15 +44,15 @@ void parse_items(const diag::SourcePtr& source, std::size_t size, model::InterpK
         HSFANIM_FUZZ_CHECK(k.at >= previous_end);  // items do not overlap, in order
         previous_end = k.end;
         HSFANIM_FUZZ_CHECK(std::size_t{k.first} + k.count <= ip.numbers.size());
-        if (k.has_text) HSFANIM_FUZZ_CHECK(k.text_at <= size);
-        check_modifiers(k.modifiers, size);
+        if (k.has_text) HSFANIM_FUZZ_CHECK(ip.text_at_of(k) <= size);
+        check_modifiers(ip.modifiers_of(k), size);
     }
 
     model::Timeline t;
     parser.timeline(0, end, "/fuzz", t);
     for (const model::TimelineEntry& e : t.entries) {
         HSFANIM_FUZZ_CHECK(e.at < size);
-        check_modifiers(e.modifiers, size);
+        check_modifiers(t.modifiers_of(e), size);
     }
 
     model::Modifiers m;

@@ -52,8 +52,8 @@ void check_interpolator(const model::Interpolator& ip, std::size_t size) {
         HSFANIM_FUZZ_CHECK(k.at < k.end);
         HSFANIM_FUZZ_CHECK(k.end <= size);
         HSFANIM_FUZZ_CHECK(std::size_t{k.first} + k.count <= ip.numbers.size());
-        if (k.has_text) check_offset(k.text_at, size);
-        check_modifiers(k.modifiers, size);
+        if (k.has_text) check_offset(ip.text_at_of(k), size);
+        check_modifiers(ip.modifiers_of(k), size);
     }
 }
 
@@ -67,7 +67,7 @@ void check_animation(const model::Animation& a, std::size_t size, int depth) {
         check_modifiers(t.modifiers, size);
         for (const model::TimelineEntry& e : t.entries) {
             HSFANIM_FUZZ_CHECK(e.at < size);
-            check_modifiers(e.modifiers, size);
+            check_modifiers(t.modifiers_of(e), size);
         }
     }
     for (const model::Interpolator& ip : a.interpolators) check_interpolator(ip, size);

@@ -66,7 +66,7 @@ TEST_CASE("reader: builds the model with exact locations") {
     CHECK(ip.modifiers.curve == model::Curve::hermite);
     REQUIRE(ip.keys.size() == 3);
     CHECK(line_col(*doc, ip.keys[2].at) == "6:7");
-    CHECK(ip.keys[1].modifiers.curve == model::Curve::hermite);
+    CHECK(ip.modifiers_of(ip.keys[1]).curve == model::Curve::hermite);
     CHECK(ip.numbers.size() == 9);
     CHECK(ip.path == "/Animdef/Animation[1]/PosInterpolator[1]");
     REQUIRE(open.children.size() == 1);
@@ -193,7 +193,7 @@ TEST_CASE("reader: entities and character references in attributes and keys") {
     const model::Animation& a = doc->animdef.animations[0];
     REQUIRE(a.timelines[0].entries.size() == 2);
     CHECK(a.timelines[0].entries[1].tick == 10);
-    CHECK(a.interpolators[0].keys[0].text == "SPATH:MODEL/f&1");
+    CHECK(a.interpolators[0].text_of(a.interpolators[0].keys[0]) == "SPATH:MODEL/f&1");
 }
 
 }  // namespace

@@ -121,8 +121,8 @@ TEST_CASE("item_parser: plain bracketed key") {
     CHECK(k.first == 0);
     CHECK(numbers_of(ip, k) == std::vector<double>{0, 1, 2});
     CHECK_FALSE(k.has_text);
-    CHECK(k.modifiers.empty());
-    CHECK(k.modifiers.curve == Curve::unset);
+    CHECK(ip.modifiers_of(k).empty());
+    CHECK(ip.modifiers_of(k).curve == Curve::unset);
     CHECK(p.diags().empty());
 }
 
@@ -130,7 +130,7 @@ TEST_CASE("item_parser: spline key [b 1 2 3]") {
     Parse p("[b 1 2 3]");
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 1);
-    const Modifiers& m = ip.keys[0].modifiers;
+    const Modifiers& m = ip.modifiers_of(ip.keys[0]);
     CHECK(m.curve == Curve::hermite);
     REQUIRE(m.token_count == 1);
     CHECK(m.tokens[0].kind == ModKind::hermite);
@@ -143,7 +143,7 @@ TEST_CASE("item_parser: eased key [[ea] 1 2 3]") {
     Parse p("[[ea] 1 2 3]");
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 1);
-    const Modifiers& m = ip.keys[0].modifiers;
+    const Modifiers& m = ip.modifiers_of(ip.keys[0]);
     CHECK(m.ease);
     CHECK(m.curve == Curve::unset);
     REQUIRE(m.token_count == 1);
@@ -158,8 +158,8 @@ TEST_CASE("item_parser: quaternion key as HOOPS writes it [ l x y z w]") {
     Parse p("[ l 0.707107 0 0 0.707107]");
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 1);
-    CHECK(ip.keys[0].modifiers.curve == Curve::linear);
-    CHECK(ip.keys[0].modifiers.tokens[0].at == 2);
+    CHECK(ip.modifiers_of(ip.keys[0]).curve == Curve::linear);
+    CHECK(ip.modifiers_of(ip.keys[0]).tokens[0].at == 2);
     CHECK(numbers_of(ip, ip.keys[0]) == std::vector<double>{0.707107, 0, 0, 0.707107});
     CHECK(p.diags().empty());
 }
@@ -168,7 +168,7 @@ TEST_CASE("item_parser: extra spins [[es 2] l 0 0 0 1]") {
     Parse p("[[es 2] l 0 0 0 1]");
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 1);
-    const Modifiers& m = ip.keys[0].modifiers;
+    const Modifiers& m = ip.modifiers_of(ip.keys[0]);
     REQUIRE(m.spins.has_value());
     CHECK(*m.spins == 2);
     CHECK(m.curve == Curve::linear);
@@ -185,7 +185,7 @@ TEST_CASE("item_parser: TCB parameters [[t 0.5 -0.5 1] 1 2 3]") {
     Parse p("[[t 0.5 -0.5 1] 1 2 3]");
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 1);
-    const Modifiers& m = ip.keys[0].modifiers;
+    const Modifiers& m = ip.modifiers_of(ip.keys[0]);
     CHECK(m.curve == Curve::tcb);
     CHECK(m.tension == 0.5);
     CHECK(m.continuity == -0.5);
@@ -199,12 +199,12 @@ TEST_CASE("item_parser: TCB defaults: bare t, and missing parameters are 0") {
     Parse p("[t 1 2 3] [[t 0.25] 1 2 3] [[t] 4 5 6]");
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 3);
-    CHECK(ip.keys[0].modifiers.curve == Curve::tcb);
-    CHECK(ip.keys[0].modifiers.tension == 0);
-    CHECK(ip.keys[1].modifiers.tension == 0.25);
-    CHECK(ip.keys[1].modifiers.continuity == 0);
-    CHECK(ip.keys[1].modifiers.bias == 0);
-    CHECK(ip.keys[2].modifiers.curve == Curve::tcb);
+    CHECK(ip.modifiers_of(ip.keys[0]).curve == Curve::tcb);
+    CHECK(ip.modifiers_of(ip.keys[0]).tension == 0);
+    CHECK(ip.modifiers_of(ip.keys[1]).tension == 0.25);
+    CHECK(ip.modifiers_of(ip.keys[1]).continuity == 0);
+    CHECK(ip.modifiers_of(ip.keys[1]).bias == 0);
+    CHECK(ip.modifiers_of(ip.keys[2]).curve == Curve::tcb);
     CHECK(p.diags().empty());
 }
 
@@ -219,7 +219,43 @@ TEST_CASE("item_parser: angles bare and bracketed: 90 [90]") {
     CHECK(ip.keys[1].end == 7);
     CHECK(ip.keys[1].first == 1);
     CHECK(numbers_of(ip, ip.keys[1]) == std::vector<double>{90});
-    CHECK(ip.keys[1].modifiers.empty());
+    CHECK(ip.modifiers_of(ip.keys[1]).empty());
+    CHECK(p.diags().empty());
+}
+
+TEST_CASE("item_parser: only keys with modifiers or a string have an extra entry") {
+    // Keys are the bulk of a large file's model: a plain key holds no heap
+    // object, and its modifiers and string read as empty.
+    static_assert(sizeof(Key) <= 24);
+    static_assert(sizeof(hsfanim::model::TimelineEntry) <= 16);
+    Parse p("[0 1 2] [b 3 4 5] \"SPATH:a\" 6 *");
+    const Interpolator ip = p.keys();
+    REQUIRE(ip.keys.size() == 5);
+    REQUIRE(ip.key_extras.size() == 3);
+    CHECK(ip.keys[0].extra == Key::no_extra);
+    CHECK(ip.modifiers_of(ip.keys[0]).empty());
+    CHECK(ip.text_of(ip.keys[0]).empty());
+    CHECK(ip.text_at_of(ip.keys[0]) == 0);
+    CHECK(ip.keys[1].extra == 0);
+    CHECK(ip.modifiers_of(ip.keys[1]).curve == Curve::hermite);
+    CHECK(ip.keys[2].extra == 1);
+    CHECK(ip.text_of(ip.keys[2]) == "SPATH:a");
+    CHECK(ip.text_at_of(ip.keys[2]) == 19);
+    CHECK(ip.keys[3].extra == Key::no_extra);
+    CHECK(ip.keys[4].extra == 2);
+    CHECK(ip.modifiers_of(ip.keys[4]).hold);
+    CHECK(p.diags().empty());
+}
+
+TEST_CASE("item_parser: only timeline entries with modifiers have an extra entry") {
+    Parse p("0 [d 10] 20");
+    const Timeline t = p.timeline();
+    REQUIRE(t.entries.size() == 3);
+    REQUIRE(t.entry_modifiers.size() == 1);
+    CHECK(t.entries[0].extra == hsfanim::model::TimelineEntry::no_extra);
+    CHECK(t.entries[1].extra == 0);
+    CHECK(t.modifiers_of(t.entries[1]).curve == Curve::discrete);
+    CHECK(t.modifiers_of(t.entries[2]).empty());
     CHECK(p.diags().empty());
 }
 
@@ -229,8 +265,8 @@ TEST_CASE("item_parser: quoted segment path keeps its spaces, without the quotes
     REQUIRE(ip.keys.size() == 1);
     const Key& k = ip.keys[0];
     CHECK(k.has_text);
-    CHECK(k.text == "SPATH:MODEL/a b");
-    CHECK(k.text_at == 1);
+    CHECK(ip.text_of(k) == "SPATH:MODEL/a b");
+    CHECK(ip.text_at_of(k) == 1);
     CHECK(k.at == 0);
     CHECK(k.end == 17);
     CHECK(k.count == 0);
@@ -242,10 +278,10 @@ TEST_CASE("item_parser: discrete morph id in brackets [d quoted]") {
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 1);
     const Key& k = ip.keys[0];
-    CHECK(k.modifiers.curve == Curve::discrete);
+    CHECK(ip.modifiers_of(k).curve == Curve::discrete);
     CHECK(k.has_text);
-    CHECK(k.text == "SPATH:3");
-    CHECK(k.text_at == 4);
+    CHECK(ip.text_of(k) == "SPATH:3");
+    CHECK(ip.text_at_of(k) == 4);
     CHECK(k.count == 0);
     CHECK(p.diags().empty());
 }
@@ -255,14 +291,14 @@ TEST_CASE("item_parser: hold keys, bare and bracketed") {
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 2);
     for (const Key& k : ip.keys) {
-        CHECK(k.modifiers.hold);
+        CHECK(ip.modifiers_of(k).hold);
         CHECK(k.count == 0);
         CHECK_FALSE(k.has_text);
-        REQUIRE(k.modifiers.token_count == 1);
-        CHECK(k.modifiers.tokens[0].kind == ModKind::hold);
+        REQUIRE(ip.modifiers_of(k).token_count == 1);
+        CHECK(ip.modifiers_of(k).tokens[0].kind == ModKind::hold);
     }
-    CHECK(ip.keys[0].modifiers.tokens[0].at == 0);
-    CHECK(ip.keys[1].modifiers.tokens[0].at == 3);
+    CHECK(ip.modifiers_of(ip.keys[0]).tokens[0].at == 0);
+    CHECK(ip.modifiers_of(ip.keys[1]).tokens[0].at == 3);
     CHECK(p.diags().empty());
 }
 
@@ -270,7 +306,7 @@ TEST_CASE("item_parser: instance-create string with its field separators") {
     Parse p("\"a$$b$$faces = red\"");
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 1);
-    CHECK(ip.keys[0].text == "a$$b$$faces = red");
+    CHECK(ip.text_of(ip.keys[0]) == "a$$b$$faces = red");
     CHECK(p.diags().empty());
 }
 
@@ -278,9 +314,9 @@ TEST_CASE("item_parser: bare word is a string key") {
     Parse p("SPATH:MODEL/a SPATH:MODEL/b");
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 2);
-    CHECK(ip.keys[0].text == "SPATH:MODEL/a");
-    CHECK(ip.keys[1].text == "SPATH:MODEL/b");
-    CHECK(ip.keys[1].text_at == 14);
+    CHECK(ip.text_of(ip.keys[0]) == "SPATH:MODEL/a");
+    CHECK(ip.text_of(ip.keys[1]) == "SPATH:MODEL/b");
+    CHECK(ip.text_at_of(ip.keys[1]) == 14);
     CHECK(p.diags().empty());
 }
 
@@ -288,12 +324,12 @@ TEST_CASE("item_parser: other modifiers: f fl r c, and [v x y z] inside an item"
     Parse p("[f 1 2 3] [fl 1 2 3] [r 0 0 0 1] [c 1 1 1] [[v 0 1 0] 5]");
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 5);
-    CHECK(ip.keys[0].modifiers.curve == Curve::follow);
-    CHECK(ip.keys[1].modifiers.curve == Curve::follow_linear);
-    CHECK(ip.keys[2].modifiers.relative);
-    CHECK(ip.keys[3].modifiers.tokens[0].kind == ModKind::constant);
-    REQUIRE(ip.keys[4].modifiers.axis.has_value());
-    CHECK((*ip.keys[4].modifiers.axis == hsfanim::model::Vec3{0, 1, 0}));
+    CHECK(ip.modifiers_of(ip.keys[0]).curve == Curve::follow);
+    CHECK(ip.modifiers_of(ip.keys[1]).curve == Curve::follow_linear);
+    CHECK(ip.modifiers_of(ip.keys[2]).relative);
+    CHECK(ip.modifiers_of(ip.keys[3]).tokens[0].kind == ModKind::constant);
+    REQUIRE(ip.modifiers_of(ip.keys[4]).axis.has_value());
+    CHECK((*ip.modifiers_of(ip.keys[4]).axis == hsfanim::model::Vec3{0, 1, 0}));
     CHECK(p.diags().empty());
 }
 
@@ -310,7 +346,7 @@ TEST_CASE("item_parser: several items across lines and tabs") {
     Parse p("\n\t\t[0 0 0] [b 0 2 0]\r\n\t\t[0 2 1]\n\t");
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 3);
-    CHECK(ip.keys[1].modifiers.curve == Curve::hermite);
+    CHECK(ip.modifiers_of(ip.keys[1]).curve == Curve::hermite);
     CHECK(ip.keys[2].first == 6);
     CHECK(p.source->line_col(ip.keys[2].at).line == 3);
     CHECK(p.source->line_col(ip.keys[2].at).col == 3);
@@ -324,7 +360,7 @@ TEST_CASE("item_parser: a sub-range of the source keeps absolute offsets") {
     const Interpolator ip = p.keys(begin, p.find("</"));
     REQUIRE(ip.keys.size() == 2);
     CHECK(ip.keys[0].at == begin);
-    CHECK(ip.keys[1].modifiers.tokens[0].at == p.find("b 4"));
+    CHECK(ip.modifiers_of(ip.keys[1]).tokens[0].at == p.find("b 4"));
     CHECK(ip.keys[1].end == p.find("</"));
 }
 
@@ -342,10 +378,10 @@ TEST_CASE("item_parser: timeline 0 10 [d 20] [[ea] 30]") {
     CHECK(t.entries[1].at == 2);
     CHECK(t.entries[2].at == 5);
     CHECK(t.entries[3].at == 12);
-    CHECK(t.entries[0].modifiers.empty());
-    CHECK(t.entries[2].modifiers.curve == Curve::discrete);
-    CHECK(t.entries[2].modifiers.tokens[0].at == 6);
-    CHECK(t.entries[3].modifiers.ease);
+    CHECK(t.modifiers_of(t.entries[0]).empty());
+    CHECK(t.modifiers_of(t.entries[2]).curve == Curve::discrete);
+    CHECK(t.modifiers_of(t.entries[2]).tokens[0].at == 6);
+    CHECK(t.modifiers_of(t.entries[3]).ease);
     CHECK(p.diags().empty());
 }
 
@@ -556,7 +592,7 @@ TEST_CASE("item_parser: conflicting curve modifiers keep the first") {
     CHECK(p.diags() ==
           Strings{"1:4: MODIFIER_CONFLICT: modifiers 'l' and 'b' contradict each other"});
     REQUIRE(ip.keys.size() == 1);
-    CHECK(ip.keys[0].modifiers.curve == Curve::linear);
+    CHECK(ip.modifiers_of(ip.keys[0]).curve == Curve::linear);
     CHECK(numbers_of(ip, ip.keys[0]) == std::vector<double>{1, 2, 3});
     // The same curve twice is redundant, not contradictory.
     CHECK(key_diags("[b b 1 2 3]").empty());
@@ -660,8 +696,8 @@ TEST_CASE("item_parser: entities decode, and offsets after them stay exact") {
     Parse p("\"SPATH:A&amp;B\" 1.2.3");
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 2);
-    CHECK(ip.keys[0].text == "SPATH:A&B");
-    CHECK(ip.keys[0].text_at == 1);
+    CHECK(ip.text_of(ip.keys[0]) == "SPATH:A&B");
+    CHECK(ip.text_at_of(ip.keys[0]) == 1);
     CHECK(ip.keys[0].end == 15);
     CHECK(ip.keys[1].at == 16);
     CHECK(p.diags() == Strings{"1:17: NUMBER_INVALID: '1.2.3' is not a valid number"});
@@ -671,17 +707,17 @@ TEST_CASE("item_parser: all five predefined entities and character references") 
     Parse p("&quot;a b&quot; \"&lt;&gt;&apos;&amp;\"");
     const Interpolator ip = p.keys();
     REQUIRE(ip.keys.size() == 2);
-    CHECK(ip.keys[0].text == "a b");
+    CHECK(ip.text_of(ip.keys[0]) == "a b");
     CHECK(ip.keys[0].at == 0);
-    CHECK(ip.keys[0].text_at == 6);
+    CHECK(ip.text_at_of(ip.keys[0]) == 6);
     CHECK(ip.keys[0].end == 15);
-    CHECK(ip.keys[1].text == "<>'&");
+    CHECK(ip.text_of(ip.keys[1]) == "<>'&");
     CHECK(ip.keys[1].at == 16);
 
     Parse q("\"&#65;&#x42;&#xe9;&#x20AC;&#x1F600;\"");
     const Interpolator iq = q.keys();
     REQUIRE(iq.keys.size() == 1);
-    CHECK(iq.keys[0].text == "AB\xC3\xA9\xE2\x82\xAC\xF0\x9F\x98\x80");
+    CHECK(iq.text_of(iq.keys[0]) == "AB\xC3\xA9\xE2\x82\xAC\xF0\x9F\x98\x80");
     CHECK(p.diags().empty());
     CHECK(q.diags().empty());
 }
@@ -724,8 +760,8 @@ TEST_CASE("item_parser: CDATA text is taken verbatim, with its own offsets") {
     Parse q("<![CDATA[\"a&amp;<b>\"]]>");
     const Interpolator iq = q.keys();
     REQUIRE(iq.keys.size() == 1);
-    CHECK(iq.keys[0].text == "a&amp;<b>");
-    CHECK(iq.keys[0].text_at == 10);
+    CHECK(iq.text_of(iq.keys[0]) == "a&amp;<b>");
+    CHECK(iq.text_at_of(iq.keys[0]) == 10);
 }
 
 TEST_CASE("item_parser: a bad token inside CDATA, on a later line") {
@@ -745,9 +781,9 @@ TEST_CASE("item_parser: decoded and raw ranges give the same keys") {
     for (std::size_t i = 0; i < ia.keys.size(); ++i) {
         CHECK(ia.keys[i].at == ib.keys[i].at);
         CHECK(ia.keys[i].end == ib.keys[i].end);
-        CHECK(ia.keys[i].text == ib.keys[i].text);
-        CHECK(ia.keys[i].text_at == ib.keys[i].text_at);
-        CHECK(ia.keys[i].modifiers.token_count == ib.keys[i].modifiers.token_count);
+        CHECK(ia.text_of(ia.keys[i]) == ib.text_of(ib.keys[i]));
+        CHECK(ia.text_at_of(ia.keys[i]) == ib.text_at_of(ib.keys[i]));
+        CHECK(ia.modifiers_of(ia.keys[i]).token_count == ib.modifiers_of(ib.keys[i]).token_count);
     }
 }
 
@@ -828,12 +864,12 @@ TEST_CASE("item_parser: random input: no crash, and every offset stays inside th
             CHECK(k.end <= end);
             CHECK(std::size_t{k.first} + k.count <= ip.numbers.size());
             if (k.has_text) {
-                CHECK(k.text_at >= k.at);
-                CHECK(k.text_at < k.end);
+                CHECK(ip.text_at_of(k) >= k.at);
+                CHECK(ip.text_at_of(k) < k.end);
             }
-            for (std::uint8_t i = 0; i < k.modifiers.token_count; ++i) {
-                CHECK(k.modifiers.tokens[i].at >= k.at);
-                CHECK(k.modifiers.tokens[i].at < k.end);
+            for (std::uint8_t i = 0; i < ip.modifiers_of(k).token_count; ++i) {
+                CHECK(ip.modifiers_of(k).tokens[i].at >= k.at);
+                CHECK(ip.modifiers_of(k).tokens[i].at < k.end);
             }
         }
         Timeline t;

@@ -213,7 +213,7 @@ std::optional<PlanTimeline> lower_timeline(const model::Timeline& t, Refusal& re
     if (!tcb_fits(t.modifiers, t.path + "/@Modifiers", refusal)) return std::nullopt;
     const model::TimelineEntry* prev = nullptr;
     for (const model::TimelineEntry& e : t.entries) {
-        if (!tcb_fits(e.modifiers, t.path, refusal)) return std::nullopt;
+        if (!tcb_fits(t.modifiers_of(e), t.path, refusal)) return std::nullopt;
         if (e.tick < 0) {
             refusal.refuse(Code::TICK_NEGATIVE, e.at, {std::to_string(e.tick)}, t.path);
             return std::nullopt;
@@ -230,7 +230,7 @@ std::optional<PlanTimeline> lower_timeline(const model::Timeline& t, Refusal& re
         }
         prev = &e;
         out.ticks.push_back(static_cast<std::uint32_t>(e.tick));
-        mods.push_back(resolve(e.modifiers, check::kTimelineModifiers, t.modifiers, check::kTimelineModifiers));
+        mods.push_back(resolve(t.modifiers_of(e), check::kTimelineModifiers, t.modifiers, check::kTimelineModifiers));
     }
     out.mods = collect(mods);
     return out;
@@ -272,8 +272,8 @@ std::optional<PlanInterpolator> lower_interpolator(const model::Interpolator& ip
             refusal.refuse_reported();
             return std::nullopt;
         }
-        if (!tcb_fits(key.modifiers, ip.path, refusal)) return std::nullopt;
-        mods.push_back(resolve(key.modifiers, k.key_modifiers, ip.modifiers, k.default_modifiers));
+        if (!tcb_fits(ip.modifiers_of(key), ip.path, refusal)) return std::nullopt;
+        mods.push_back(resolve(ip.modifiers_of(key), k.key_modifiers, ip.modifiers, k.default_modifiers));
         if (k.strings != 0) {
             if (!key.has_text || key.count != 0) {
                 refusal.refuse(Code::KEY_STRING_EXPECTED, key.at,
@@ -281,18 +281,18 @@ std::optional<PlanInterpolator> lower_interpolator(const model::Interpolator& ip
                 return std::nullopt;
             }
             if (ip.kind != InterpKind::instance_create) {
-                out.strings.push_back(strings.add(key.text));
+                out.strings.push_back(strings.add(ip.text_of(key)));
                 continue;
             }
-            const auto fields = instance_fields(key.text);
+            const auto fields = instance_fields(ip.text_of(key));
             if (!fields) {
-                refusal.refuse(Code::KEY_INSTANCE_FIELDS, key.at, {key.text}, ip.path);
+                refusal.refuse(Code::KEY_INSTANCE_FIELDS, key.at, {std::string(ip.text_of(key))}, ip.path);
                 return std::nullopt;
             }
             for (const std::string_view f : *fields) out.strings.push_back(strings.add(f));
             continue;
         }
-        const bool empty_hold = k.hold_may_be_empty && key.modifiers.hold && key.count == 0 && !key.has_text;
+        const bool empty_hold = k.hold_may_be_empty && ip.modifiers_of(key).hold && key.count == 0 && !key.has_text;
         const bool complete =
             key.count == k.numbers && !key.has_text && std::size_t{key.first} + key.count <= ip.numbers.size();
         if (!empty_hold && !complete) {

@@ -263,19 +263,19 @@ struct TargetUse {
 void add_key_targets(const model::Interpolator& ip, std::vector<TargetUse>& out) {
     for (const model::Key& key : ip.keys) {
         if (!key.has_text) continue;
-        const std::string_view text = key.text;
+        const std::string_view text = ip.text_of(key);
         if (ip.kind == InterpKind::seg_switch || ip.kind == InterpKind::att_switch ||
             ip.kind == InterpKind::seg_move) {
-            out.push_back({text, key.text_at, ip.path});
+            out.push_back({text, ip.text_at_of(key), ip.path});
         } else if (ip.kind == InterpKind::instance_create) {
             // "<create>$$<include>$$<colour>": the first two fields are targets (§4.8).
             const std::size_t a = text.find("$$");
             if (a == std::string_view::npos) continue;
-            out.push_back({text.substr(0, a), key.text_at, ip.path});
+            out.push_back({text.substr(0, a), ip.text_at_of(key), ip.path});
             const std::size_t b = text.find("$$", a + 2);
             const std::string_view second =
                 text.substr(a + 2, b == std::string_view::npos ? b : b - a - 2);
-            out.push_back({second, key.text_at + static_cast<Offset>(a + 2), ip.path});
+            out.push_back({second, ip.text_at_of(key) + static_cast<Offset>(a + 2), ip.path});
         }
     }
 }
@@ -487,7 +487,7 @@ bool one_letter(const Context& ctx, const model::Modifiers& m) {
 void key_modifiers_lacking(const Context& ctx, const model::Interpolator& ip) {
     const bool scale_like = ip.kind == InterpKind::scale || ip.kind == InterpKind::color;
     for (const model::Key& key : ip.keys) {
-        const model::Modifiers& m = key.modifiers;
+        const model::Modifiers& m = ip.modifiers_of(key);
         if (scale_like && !one_letter(ctx, m)) continue;  // U16 says it
         for (std::uint8_t i = 0; i < m.token_count; ++i) {
             const char* instead = hoops_lacks(ip.kind, m.tokens[i].kind);
@@ -563,9 +563,9 @@ void follow_path_attributes(const Context& ctx, const model::Interpolator& ip) {
                     " (it follows the path only on keys marked f or fl)"},
                    ip.path + "/@FollowPath");
     }
-    const bool f_keys = std::any_of(ip.keys.begin(), ip.keys.end(), [](const model::Key& k) {
-        return k.modifiers.curve == model::Curve::follow ||
-               k.modifiers.curve == model::Curve::follow_linear;
+    const bool f_keys = std::any_of(ip.keys.begin(), ip.keys.end(), [&ip](const model::Key& k) {
+        return ip.modifiers_of(k).curve == model::Curve::follow ||
+               ip.modifiers_of(k).curve == model::Curve::follow_linear;
     });
     const auto& d = ip.direction.value;
     if (d && (follows || f_keys) && !((*d)[0] == 0 && (*d)[1] == 1 && (*d)[2] == 0)) {
@@ -619,7 +619,7 @@ void loop_count(const Context& ctx, const model::Animation& n) {
 enum class QuatCurve : std::uint8_t { slerp, squad, hold };
 
 QuatCurve our_quat_curve(const model::Interpolator& ip, const model::Key& key) {
-    model::Curve c = key.modifiers.curve;
+    model::Curve c = ip.modifiers_of(key).curve;
     if (c == model::Curve::unset) c = ip.modifiers.curve;
     if (c == model::Curve::hermite) return QuatCurve::squad;
     if (c == model::Curve::discrete) return QuatCurve::hold;
@@ -632,9 +632,9 @@ void quaternion_curves(const Context& ctx, const model::Interpolator& ip) {
     bool told_slerp = false, told_hold = false;
     for (std::size_t i = 0; i + 1 < ip.keys.size(); ++i) {
         const model::Key& key = ip.keys[i];
-        if (key.modifiers.spins || ip.modifiers.spins) continue;  // spins take precedence in both
+        if (ip.modifiers_of(key).spins || ip.modifiers.spins) continue;  // spins take precedence in both
         const QuatCurve hoops =
-            key.modifiers.curve == model::Curve::linear ? QuatCurve::slerp : QuatCurve::squad;
+            ip.modifiers_of(key).curve == model::Curve::linear ? QuatCurve::slerp : QuatCurve::squad;
         const QuatCurve ours = our_quat_curve(ip, key);
         if (ours == hoops) continue;
         if (ours == QuatCurve::slerp && !told_slerp) {
@@ -750,7 +750,7 @@ void nested_curves(const Context& ctx, const ResolvedAnimation& a, const model::
     if (a.depth == 0) return;
     if (ip.kind == InterpKind::pos || ip.kind == InterpKind::trail) {
         for (std::size_t i = 0; i + 1 < ip.keys.size(); ++i) {
-            const model::Curve c = ip.keys[i].modifiers.curve;
+            const model::Curve c = ip.modifiers_of(ip.keys[i]).curve;
             if (c != model::Curve::hermite && c != model::Curve::follow) continue;
             ctx.report(
                 Code::HOOPS_PLAYS_DIFFERENTLY, ip.keys[i].at,
@@ -826,7 +826,7 @@ void hold_after_first(const Context& ctx, const model::Interpolator& ip) {
     const char* zero = ip.kind == InterpKind::quat_rot ? "the zero quaternion" : "(0, 0, 0)";
     for (std::size_t i = 1; i < ip.keys.size(); ++i) {
         const model::Key& key = ip.keys[i];
-        if (!key.modifiers.hold) continue;
+        if (!ip.modifiers_of(key).hold) continue;
         ctx.report(Code::HOOPS_PLAYS_DIFFERENTLY, key.at,
                    {"'*' on " + ordinal_key(i) + " of " + interpolator_label(ip) +
                     " keeps the previous value here, but HOOPS honours '*' only on the first "
@@ -859,8 +859,8 @@ bool rotates_or_scales(const model::Animation& n) {
             case InterpKind::trail: return true;
             case InterpKind::pos:
                 for (const model::Key& k : ip.keys) {
-                    if (k.modifiers.curve == model::Curve::follow ||
-                        k.modifiers.curve == model::Curve::follow_linear) {
+                    if (ip.modifiers_of(k).curve == model::Curve::follow ||
+                        ip.modifiers_of(k).curve == model::Curve::follow_linear) {
                         return true;
                     }
                 }
@@ -938,7 +938,7 @@ void sign_fix_drops_modifiers(const Context& ctx, const ResolvedAnimation& a,
         const double dot = quat_dot(ip, p, q) * (negated ? -1.0 : 1.0);
         negated = dot < 0;
         const bool segment_start = i + 2 < ip.keys.size();
-        const model::Modifiers& m = q.modifiers;
+        const model::Modifiers& m = ip.modifiers_of(q);
         if (!negated || !segment_start || (m.curve != model::Curve::linear && !m.spins)) continue;
         const std::string lost = m.spins && m.curve == model::Curve::linear ? "'l' and '[es N]'"
                                  : m.spins                                  ? "'[es N]'"
@@ -1093,7 +1093,7 @@ void string_key_forms(const Context& ctx, const model::Interpolator& ip) {
     for (const model::Key& key : ip.keys) {
         if (!key.has_text) continue;
         const bool bracketed = byte_at(ctx, key.at) == '[';
-        const bool quoted_text = key.text_at > 0 && byte_at(ctx, key.text_at - 1) == '"';
+        const bool quoted_text = ip.text_at_of(key) > 0 && byte_at(ctx, ip.text_at_of(key) - 1) == '"';
         if (bracketed && is_switch(ip.kind)) {
             ctx.report(
                 Code::HOOPS_UNREADABLE, key.at,
@@ -1102,7 +1102,7 @@ void string_key_forms(const Context& ctx, const model::Interpolator& ip) {
                  ": HOOPS strips only surrounding quotes and reads the brackets into the path"},
                 ip.path);
         } else if (bracketed && morph && !quoted_text) {
-            ctx.report(Code::HOOPS_UNREADABLE, key.text_at,
+            ctx.report(Code::HOOPS_UNREADABLE, ip.text_at_of(key),
                        {"the unquoted id in " + quoted(written_at(ctx, key.at)) +
                         ": HOOPS reads a morph id in brackets only when it is quoted, and takes "
                         "this one as 0"},
@@ -1110,7 +1110,7 @@ void string_key_forms(const Context& ctx, const model::Interpolator& ip) {
         } else if (!bracketed && !quoted_text && byte_at(ctx, key.end) == '\r') {
             ctx.report(
                 Code::HOOPS_UNREADABLE, key.at,
-                {"the bare key " + quoted(key.text) +
+                {"the bare key " + quoted(ip.text_of(key)) +
                  " ends at a carriage return, which HOOPS reads as part of it; quote the key"},
                 ip.path);
         }
@@ -1121,7 +1121,7 @@ void string_key_forms(const Context& ctx, const model::Interpolator& ip) {
 void discrete_color_morph(const Context& ctx, const model::Interpolator& ip) {
     if (ip.kind != InterpKind::color_morph || ip.use_findex.value_or(0) != 0) return;
     for (const model::Key& key : ip.keys) {
-        if (key.modifiers.curve != model::Curve::discrete) continue;
+        if (ip.modifiers_of(key).curve != model::Curve::discrete) continue;
         ctx.report(Code::HOOPS_UNREADABLE, key.at,
                    {"a discrete key of " + interpolator_label(ip) +
                     " without UseFIndex=\"1\": HOOPS crashes on it"},
@@ -1216,7 +1216,7 @@ void name_lengths(const Context& ctx) {
 void scale_color_letters(const Context& ctx, const model::Interpolator& ip) {
     if (ip.kind != InterpKind::scale && ip.kind != InterpKind::color) return;
     for (const model::Key& key : ip.keys) {
-        const model::Modifiers& m = key.modifiers;
+        const model::Modifiers& m = ip.modifiers_of(key);
         if (m.empty() || one_letter(ctx, m)) continue;
         ctx.report(Code::HOOPS_UNREADABLE, m.tokens[0].at,
                    {"the modifiers of " + quoted(written_at(ctx, key.at)) +

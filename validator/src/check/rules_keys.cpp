@@ -133,7 +133,7 @@ bool check_arity(const Context& ctx, const model::Interpolator& ip, const model:
         }
         return false;
     }
-    const bool hold = key.modifiers.hold;
+    const bool hold = ip.modifiers_of(key).hold;
     if (a.hold_may_be_empty && hold && key.count == 0 && !key.has_text) return false;
     if (key.count == a.numbers && !key.has_text) return true;
     std::string noun = key.count == 1 ? "number" : "numbers";
@@ -268,12 +268,12 @@ void check_interpolator(const Context& ctx, const model::Interpolator& ip) {
         if (!key.refused) {
             if (check_arity(ctx, ip, key)) check_values(ctx, ip, key);
             if (ip.kind == InterpKind::instance_create && key.has_text && key.count == 0 &&
-                !three_fields(key.text)) {
-                ctx.report(Code::KEY_INSTANCE_FIELDS, key.at, {key.text}, ip.path);
+                !three_fields(ip.text_of(key))) {
+                ctx.report(Code::KEY_INSTANCE_FIELDS, key.at, {std::string(ip.text_of(key))}, ip.path);
             }
         }
-        check_modifiers(ctx, key.modifiers, key_mods, key_what, ip.path);
-        check_tcb(ctx, key.modifiers, ip.path);
+        check_modifiers(ctx, ip.modifiers_of(key), key_mods, key_what, ip.path);
+        check_tcb(ctx, ip.modifiers_of(key), ip.path);
     }
 }
 
@@ -282,8 +282,8 @@ void check_timeline(const Context& ctx, const model::Timeline& t) {
                     t.path + "/@Modifiers");
     check_tcb(ctx, t.modifiers, t.path + "/@Modifiers");
     for (const model::TimelineEntry& e : t.entries) {
-        check_modifiers(ctx, e.modifiers, kTimelineModifiers, "a Timeline entry", t.path);
-        check_tcb(ctx, e.modifiers, t.path);
+        check_modifiers(ctx, t.modifiers_of(e), kTimelineModifiers, "a Timeline entry", t.path);
+        check_tcb(ctx, t.modifiers_of(e), t.path);
     }
 }
 

@@ -213,7 +213,7 @@ void check_keys(const Context& ctx, const model::Interpolator& ip) {
         case InterpKind::vertex_morph:
         case InterpKind::color_morph:
             for (const model::Key& k : ip.keys) {
-                if (k.has_text) check_key_target(ctx, k.text, k.text_at, ip.path);
+                if (k.has_text) check_key_target(ctx, ip.text_of(k), ip.text_at_of(k), ip.path);
             }
             break;
         case InterpKind::instance_create:
@@ -221,13 +221,13 @@ void check_keys(const Context& ctx, const model::Interpolator& ip) {
                 if (!k.has_text) continue;
                 // "<create>$$<include>$$<colour>": the first two are targets. A key
                 // without both separators is KEY_INSTANCE_FIELDS, not ours.
-                const std::string_view t = k.text;
+                const std::string_view t = ip.text_of(k);
                 const std::size_t a = t.find("$$");
                 const std::size_t b = a == std::string_view::npos ? a : t.find("$$", a + 2);
                 if (b == std::string_view::npos) continue;
-                check_key_target(ctx, t.substr(0, a), k.text_at, ip.path);
+                check_key_target(ctx, t.substr(0, a), ip.text_at_of(k), ip.path);
                 check_key_target(ctx, t.substr(a + 2, b - a - 2),
-                                 static_cast<Offset>(k.text_at + a + 2), ip.path);
+                                 static_cast<Offset>(ip.text_at_of(k) + a + 2), ip.path);
             }
             break;
         default: break;

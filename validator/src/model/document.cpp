@@ -21,4 +21,25 @@ const char* element_name(InterpKind kind) {
     return "Interpolator";
 }
 
+namespace {
+const Modifiers kNoModifiers;
+}  // namespace
+
+const Modifiers& Timeline::modifiers_of(const TimelineEntry& entry) const {
+    return entry.extra < entry_modifiers.size() ? entry_modifiers[entry.extra] : kNoModifiers;
+}
+
+const Modifiers& Interpolator::modifiers_of(const Key& key) const {
+    return key.extra < key_extras.size() ? key_extras[key.extra].modifiers : kNoModifiers;
+}
+
+std::string_view Interpolator::text_of(const Key& key) const {
+    return key.has_text && key.extra < key_extras.size() ? std::string_view(key_extras[key.extra].text)
+                                                         : std::string_view();
+}
+
+Offset Interpolator::text_at_of(const Key& key) const {
+    return key.has_text && key.extra < key_extras.size() ? key_extras[key.extra].text_at : 0;
+}
+
 }  // namespace hsfanim::model

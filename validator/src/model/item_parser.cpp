@@ -444,6 +444,12 @@ const WordInfo* find_plain(std::string_view w) {
 // element.
 enum class Status : std::uint8_t { ok, failed, eof, bad_string };
 
+// True when `m` is not the empty Modifiers.
+bool has_any(const Modifiers& m) {
+    return m.token_count != 0 || m.curve != Curve::unset || m.ease || m.hold || m.relative || m.spins ||
+           m.axis || m.tension != 0 || m.continuity != 0 || m.bias != 0;
+}
+
 class Run {
 public:
     Run(const diag::SourcePtr& source, diag::DiagnosticSink& sink, const std::string& path,
@@ -567,8 +573,9 @@ private:
 
     bool apply_word(Modifiers& m, std::string_view w, std::size_t pos);
     Status group(Modifiers& m, std::size_t open);
-    Status key_item(std::vector<double>& numbers, Key& key);
-    Status tick_item(TimelineEntry& e, std::size_t open, bool& have_tick);
+    Status key_item(std::vector<double>& numbers, Key& key, KeyExtra& extra);
+    void keep_extra(Interpolator& out, Key& key);
+    Status tick_item(TimelineEntry& e, Modifiers& m, std::size_t open, bool& have_tick);
     bool read_tick(const Token& t, std::int64_t& tick);
     void axis_words(Modifiers& m, const Token& v_word);
     [[nodiscard]] bool whole_list_bracketed() const;
@@ -584,7 +591,16 @@ private:
     std::size_t last_end_ = 0;
     std::size_t bad_at_ = 0;
     std::vector<Pending> pending_;
+    KeyExtra extra_;  // the current key's modifiers and string; default between keys
 };
+
+// Most keys have neither modifiers nor a string: only those that do get an entry.
+void Run::keep_extra(Interpolator& out, Key& key) {
+    if (!key.has_text && !has_any(extra_.modifiers)) return;
+    key.extra = static_cast<std::uint32_t>(out.key_extras.size());
+    out.key_extras.push_back(std::move(extra_));
+    extra_ = KeyExtra{};
+}
 
 bool Run::apply_word(Modifiers& m, std::string_view w, std::size_t pos) {
     const WordInfo* info = find_plain(w);
@@ -706,8 +722,8 @@ Status Run::group(Modifiers& m, std::size_t open) {
 }
 
 // A bracketed key; the '[' has been consumed.
-Status Run::key_item(std::vector<double>& numbers, Key& key) {
-    Modifiers& m = key.modifiers;
+Status Run::key_item(std::vector<double>& numbers, Key& key, KeyExtra& extra) {
+    Modifiers& m = extra.modifiers;
     bool payload = false;
     for (;;) {
         const Token t = next();
@@ -755,11 +771,11 @@ Status Run::key_item(std::vector<double>& numbers, Key& key) {
                 }
                 key.has_text = true;
                 if (t.kind == Tok::string) {
-                    key.text.assign(w.substr(1, w.size() - 2));
-                    key.text_at = at(t.begin + 1);
+                    extra.text.assign(w.substr(1, w.size() - 2));
+                    extra.text_at = at(t.begin + 1);
                 } else {
-                    key.text.assign(w);
-                    key.text_at = at(t.begin);
+                    extra.text.assign(w);
+                    extra.text_at = at(t.begin);
                 }
                 payload = true;
                 break;
@@ -790,7 +806,7 @@ bool Run::read_tick(const Token& t, std::int64_t& tick) {
 }
 
 // A bracketed timeline entry; the '[' has been consumed.
-Status Run::tick_item(TimelineEntry& e, std::size_t open, bool& have_tick) {
+Status Run::tick_item(TimelineEntry& e, Modifiers& m, std::size_t open, bool& have_tick) {
     for (;;) {
         const Token t = next();
         switch (t.kind) {
@@ -807,7 +823,7 @@ Status Run::tick_item(TimelineEntry& e, std::size_t open, bool& have_tick) {
                     syntax(t.begin, misplaced_group("tick"));
                     return skip_rest();
                 }
-                const Status s = group(e.modifiers, t.begin);
+                const Status s = group(m, t.begin);
                 if (s != Status::ok) return s;
                 break;
             }
@@ -828,7 +844,7 @@ Status Run::tick_item(TimelineEntry& e, std::size_t open, bool& have_tick) {
                         syntax(t.begin, fmt::format("modifier '{}' must come before the tick", w));
                         return skip_rest();
                     }
-                    if (!apply_word(e.modifiers, w, t.begin)) return skip_rest();
+                    if (!apply_word(m, w, t.begin)) return skip_rest();
                 } else {
                     syntax(t.begin, fmt::format("expected a tick, not '{}'", w));
                     return skip_rest();
@@ -864,27 +880,28 @@ void Run::keys(Interpolator& out) {
             out.keys.reserve(keys_at + extrapolate(sample, t.begin));
             out.numbers.reserve(numbers_at + extrapolate(out.numbers.size() - numbers_at, t.begin));
         }
-        // Built in place: a Key is large, and there may be tens of millions of them.
         Key& key = out.keys.emplace_back();
         key.at = at(t.begin);
         key.first = static_cast<std::uint32_t>(out.numbers.size());
         if (t.kind == Tok::open) {
-            const Status s = key_item(out.numbers, key);
+            const Status s = key_item(out.numbers, key, extra_);
             if (!finish(s, t.begin)) {
                 out.numbers.resize(key.first);
                 out.keys.pop_back();
+                extra_ = KeyExtra{};
                 return;
             }
             key.refused = s == Status::failed;
             key.end = map_.end_at(last_end_ - 1);
+            keep_extra(out, key);
             continue;
         }
         key.end = map_.end_at(t.end - 1);
         const std::string_view w = text(t);
         if (t.kind == Tok::string) {
             key.has_text = true;
-            key.text.assign(w.substr(1, w.size() - 2));
-            key.text_at = at(t.begin + 1);
+            extra_.text.assign(w.substr(1, w.size() - 2));
+            extra_.text_at = at(t.begin + 1);
         } else if (looks_numeric(w)) {
             const Lexed v = lex_number(w);
             if (v.status == NumStatus::ok) {
@@ -895,14 +912,15 @@ void Run::keys(Interpolator& out) {
                 key.refused = true;
             }
         } else if (w == "*") {
-            key.modifiers.hold = true;
-            key.modifiers.tokens[0] = {ModKind::hold, key.at};
-            key.modifiers.token_count = 1;
+            extra_.modifiers.hold = true;
+            extra_.modifiers.tokens[0] = {ModKind::hold, key.at};
+            extra_.modifiers.token_count = 1;
         } else {
             key.has_text = true;
-            key.text.assign(w);
-            key.text_at = key.at;
+            extra_.text.assign(w);
+            extra_.text_at = key.at;
         }
+        keep_extra(out, key);
     }
 }
 
@@ -938,9 +956,17 @@ void Run::timeline(Timeline& out) {
                 TimelineEntry e;
                 e.at = at(t.begin);
                 bool have_tick = false;
-                const Status s = tick_item(e, t.begin, have_tick);
+                Modifiers& m = extra_.modifiers;
+                const Status s = tick_item(e, m, t.begin, have_tick);
                 if (!finish(s, t.begin)) return;
-                if (have_tick) out.entries.push_back(e);
+                if (have_tick) {
+                    if (has_any(m)) {
+                        e.extra = static_cast<std::uint32_t>(out.entry_modifiers.size());
+                        out.entry_modifiers.push_back(m);
+                    }
+                    out.entries.push_back(e);
+                }
+                m = Modifiers{};
                 break;
             }
         }

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hsfanim/diag/source.h"
@@ -94,32 +95,51 @@ struct Modifiers {
 
 // ---- timeline and keys -----------------------------------------------------------
 
+/// One timeline entry; small, like a Key: the modifiers of the few entries
+/// that have any are `Timeline::entry_modifiers[extra]`, read through
+/// Timeline::modifiers_of.
 struct TimelineEntry {
+    static constexpr std::uint32_t no_extra = 0xFFFFFFFFU;
+
     Offset at = 0;          // first byte of the entry (its '[' or first digit)
+    std::uint32_t extra = no_extra;
     std::int64_t tick = 0;  // as written; range and sign are checked later
-    Modifiers modifiers;
 };
 
 struct Timeline : Node {
     Attr<std::string> modifiers_attr;  // the Modifiers attribute's text
     Modifiers modifiers;               // ... parsed
     std::vector<TimelineEntry> entries;
+    std::vector<Modifiers> entry_modifiers;
     Offset content_at = 0;             // first byte after the start tag
     bool malformed = false;            // the item parser reported an error in the content
+
+    /// The entry's own modifiers (empty ones when it has none).
+    [[nodiscard]] const Modifiers& modifiers_of(const TimelineEntry& entry) const;
 };
 
-/// One keyframe item. Its numbers are `Interpolator::numbers[first, first+count)`;
-/// a string payload ("SPATH:MODEL/a", quotes removed) is `text`.
+/// What few keyframe items have: modifiers of their own, or a string payload
+/// ("SPATH:MODEL/a", quotes removed). Kept beside the keys, not in them.
+struct KeyExtra {
+    Modifiers modifiers;
+    Offset text_at = 0;  // the string's first byte
+    std::string text;
+};
+
+/// One keyframe item. There may be tens of millions, so it is small and holds
+/// no heap object: its numbers are `Interpolator::numbers[first, first+count)`,
+/// its modifiers and string (if any) `Interpolator::key_extras[extra]`, read
+/// through Interpolator::modifiers_of / text_of / text_at_of.
 struct Key {
+    static constexpr std::uint32_t no_extra = 0xFFFFFFFFU;
+
     Offset at = 0;   // the item's first byte
     Offset end = 0;  // one past its last byte
     std::uint32_t first = 0;
+    std::uint32_t extra = no_extra;
     std::uint16_t count = 0;
     bool has_text = false;
     bool refused = false;  // the item parser reported an error inside it; its values are partial
-    Offset text_at = 0;
-    std::string text;
-    Modifiers modifiers;
 };
 
 enum class InterpKind : std::uint8_t {
@@ -152,8 +172,15 @@ struct Interpolator : Node {
 
     std::vector<Key> keys;
     std::vector<double> numbers;
+    std::vector<KeyExtra> key_extras;
     Offset content_at = 0;
     bool malformed = false;  // the item parser reported an error in the content
+
+    /// The key's own modifiers (empty ones when it has none).
+    [[nodiscard]] const Modifiers& modifiers_of(const Key& key) const;
+    /// The key's string payload and where it starts ("" and 0 without one).
+    [[nodiscard]] std::string_view text_of(const Key& key) const;
+    [[nodiscard]] Offset text_at_of(const Key& key) const;
 };
 
 // ---- animations ---------------------------------------------------------------------
