@@ -79,8 +79,9 @@ std::optional<std::vector<std::uint8_t>> compile_xml(const std::string& file,
     std::optional<std::vector<std::uint8_t>> out;
     const model::LoadOptions load;
     if (model::initialize(load, r.sink)) {
-        const std::string text(bytes.begin(), bytes.end());
-        if (auto doc = model::load(text, file == "-" ? "<stdin>" : file, load, r.sink)) {
+        std::string text(bytes.begin(), bytes.end());
+        std::vector<std::uint8_t>().swap(bytes);  // held once: the document's source has them now
+        if (auto doc = model::load_owned(std::move(text), file == "-" ? "<stdin>" : file, load, r.sink)) {
             (void)check::check(*doc, check::CheckOptions{}, r.sink);
             if (!r.sink.has_errors()) {
                 out = lower::lower(*doc, check::resolve(*doc), lower::LowerOptions{}, r.sink);

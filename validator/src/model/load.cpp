@@ -8,10 +8,13 @@
 #include <libxml/parser.h>
 #include <libxml/xmlschemas.h>
 #include <libxml/xmlschemastypes.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -212,19 +215,37 @@ std::optional<diag::Offset> hoops_dialect_hint(std::string_view t) {
     return std::nullopt;
 }
 
-// Reads all of `fd` up to `cap` + 1 bytes (so that "too large" is detectable).
+// A large buffer not yet touched: ask for transparent huge pages (where the
+// system leaves them to madvise), so that filling it takes one page fault
+// per 2 MiB instead of one per 4 KiB. Page faults were a quarter of the
+// time of linting a large file (perf). Advice only: failure changes nothing.
+void advise_huge_pages(char* data, std::size_t size) {
+    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+    const auto end = (reinterpret_cast<std::uintptr_t>(data) + size) & ~(kHuge - 1);
+    if (end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
+// Reads all of `fd` up to `cap` + 1 bytes (so that "too large" is detectable),
+// straight into `out`: its capacity (reserved by the caller when the size is
+// known) is filled first, and it grows only when the input is longer.
 bool read_all(int fd, std::size_t cap, std::string& out, int& err) {
+    constexpr std::size_t kChunk = std::size_t{1} << 16;
     out.clear();
-    char buf[1 << 16];
     while (out.size() <= cap) {
-        const ssize_t n = ::read(fd, buf, sizeof buf);
+        const std::size_t have = out.size();
+        const std::size_t want = std::max(kChunk, out.capacity() - have);
+        const std::size_t left = cap - have;  // the loop's condition: have <= cap
+        out.resize(have + (want <= left ? want : left + 1));
+        const ssize_t n = ::read(fd, out.data() + have, out.size() - have);
         if (n < 0) {
+            out.resize(have);
             if (errno == EINTR) continue;
             err = errno;
             return false;
         }
+        out.resize(have + static_cast<std::size_t>(n));
         if (n == 0) break;
-        out.append(buf, static_cast<std::size_t>(n));
     }
     return true;
 }
@@ -244,7 +265,12 @@ bool initialize(const LoadOptions& options, diag::DiagnosticSink& sink) {
 
 std::optional<Document> load(std::string_view bytes, std::string display_name, const LoadOptions& options,
                              diag::DiagnosticSink& sink) {
-    auto source = std::make_shared<const diag::SourceFile>(std::move(display_name), std::string(bytes));
+    return load_owned(std::string(bytes), std::move(display_name), options, sink);
+}
+
+std::optional<Document> load_owned(std::string bytes, std::string display_name, const LoadOptions& options,
+                                   diag::DiagnosticSink& sink) {
+    auto source = std::make_shared<const diag::SourceFile>(std::move(display_name), std::move(bytes));
     if (!precheck(source, options, sink)) return std::nullopt;
     xmlSchemaPtr schema = nullptr;
     if (options.validate_schema) {
@@ -301,11 +327,16 @@ std::optional<Document> load_file(const std::string& path, const LoadOptions& op
                         {std::to_string(st.st_size), std::to_string(options.max_file_size)});
             return std::nullopt;
         }
+        // Sized once: appending to a growing string would hold the file twice while it grows.
+        if (S_ISREG(st.st_mode)) {
+            bytes.reserve(static_cast<std::size_t>(st.st_size) + 1);
+            advise_huge_pages(bytes.data(), bytes.capacity());
+        }
         const bool ok = read_all(fd, options.max_file_size, bytes, err);
         ::close(fd);
         if (!ok) return fail_io(std::strerror(err));
     }
-    return load(bytes, name, options, sink);
+    return load_owned(std::move(bytes), name, options, sink);
 }
 
 }  // namespace hsfanim::model

@@ -41,6 +41,11 @@ struct LoadOptions {
                                            const LoadOptions& options,
                                            diag::DiagnosticSink& sink);
 
+/// load() for bytes the caller gives up: the document's source keeps them,
+/// so a large input is held once, not twice.
+[[nodiscard]] std::optional<Document> load_owned(std::string bytes, std::string display_name,
+                                                 const LoadOptions& options, diag::DiagnosticSink& sink);
+
 /// Reads a file (or "-" for standard input) with a size cap, then load()s
 /// it. I/O problems are IO_CANNOT_READ / LIMIT_FILE_SIZE; `io_error` is set
 /// to true for them (so the caller can exit 3).
