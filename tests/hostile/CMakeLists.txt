@@ -25,6 +25,10 @@ foreach(group xxe entities gzip depth size_cap many_errors big_lines numbers loc
   set_tests_properties(hostile.${group} PROPERTIES LABELS hostile SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
 
+# Many errors, capped and counted (reliability.md §7 A.6), without a timed assertion.
+add_test(NAME hostile.many_errors_cap COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/many_errors.sh $<TARGET_FILE:hsfanim> ${CMAKE_CURRENT_BINARY_DIR}/work/many_errors_cap)
+set_tests_properties(hostile.many_errors_cap PROPERTIES LABELS hostile TIMEOUT 300)
+
 # Product bugs these tests found (the cases marked KNOWN_BUG in hostile_lint.cpp), as expected
 # failures: the test passes while each still reproduces and fails once one is fixed, so that the
 # fixed case is moved to its group.
