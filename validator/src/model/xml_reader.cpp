@@ -128,9 +128,16 @@ struct RawAttr {
 // SAX2 callback hands values with '&' re-escaped as "&#38;" when entities
 // are not substituted, so the raw bytes are the reliable source.
 std::string decode_attribute(std::string_view raw) {
+    // Nearly every value has nothing to decode: one copy (callgrind on markup
+    // put the byte-by-byte loop at 6% of lint's instructions).
+    const auto plain = [](char c) { return c != '&' && c != '\t' && c != '\n' && c != '\r'; };
+    std::size_t first = 0;
+    while (first < raw.size() && plain(raw[first])) ++first;
+    if (first == raw.size()) return std::string(raw);
     std::string out;
     out.reserve(raw.size());
-    for (std::size_t i = 0; i < raw.size(); ++i) {
+    out.append(raw.substr(0, first));
+    for (std::size_t i = first; i < raw.size(); ++i) {
         const char c = raw[i];
         if (c == '\t' || c == '\n' || c == '\r') {
             out += ' ';
@@ -449,6 +456,12 @@ private:
     // For locating schema errors, which libxml2 raises right after our
     // start/end callbacks for the element they are about.
     std::vector<RawAttr> attrs_;   // of the last started element
+    // Where the last start tag's attributes are (scan_tag's; kept to reuse its storage).
+    struct AttrPos {
+        std::string_view qname;
+        Offset name_at, value_at, value_end;
+    };
+    std::vector<AttrPos> attr_pos_;
     std::string last_name_;        // last started or ended element
     Offset last_at_ = 0;           // its '<'
 };
@@ -456,11 +469,8 @@ private:
 void Reader::scan_tag(Offset lt, Offset gt, int nb_attributes, const xmlChar** attributes) {
     attrs_.clear();
     // Positions first: re-scan the start tag, which libxml2 found well-formed.
-    struct Pos {
-        std::string_view qname;
-        Offset name_at, value_at, value_end;
-    };
-    std::vector<Pos> pos;
+    std::vector<AttrPos>& pos = attr_pos_;
+    pos.clear();
     Offset i = lt + 1;
     const auto is_ws = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
     while (i < gt && !is_ws(text_[i]) && text_[i] != '/' && text_[i] != '>') ++i;  // the name
@@ -486,7 +496,7 @@ void Reader::scan_tag(Offset lt, Offset gt, int nb_attributes, const xmlChar** a
         r.prefixed = pfx != nullptr;
         r.qname = pfx != nullptr ? std::string(pfx) + ":" + local : std::string(local);
         bool found = false;
-        for (const Pos& p : pos) {
+        for (const AttrPos& p : pos) {
             if (p.qname == r.qname) {
                 r.name_at = p.name_at;
                 r.value_at = p.value_at;
