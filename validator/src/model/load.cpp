@@ -12,7 +12,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
@@ -234,7 +233,8 @@ bool read_all(int fd, std::size_t cap, std::string& out, int& err) {
     out.clear();
     while (out.size() <= cap) {
         const std::size_t have = out.size();
-        const std::size_t want = std::max(kChunk, out.capacity() - have);
+        const std::size_t room = out.capacity() - have;
+        const std::size_t want = room != 0 ? room : kChunk;
         const std::size_t left = cap - have;  // the loop's condition: have <= cap
         out.resize(have + (want <= left ? want : left + 1));
         const ssize_t n = ::read(fd, out.data() + have, out.size() - have);
