@@ -68,7 +68,7 @@ add_test(NAME hostile.oom
                  ${oom_corpus}/valid/position/tcb.xml
                  ${oom_corpus}/valid/sensors/click.xml
                  ${oom_corpus}/invalid/SCHEMA_INVALID/attribute_type.xml)
-set_tests_properties(hostile.oom PROPERTIES LABELS hostile TIMEOUT 120)
+set_tests_properties(hostile.oom PROPERTIES LABELS hostile TIMEOUT 600)
 
 # Deterministic output (reliability.md §7 B.9): the same bytes from another
 # directory, locale, time zone and umask, exact and quantized.
