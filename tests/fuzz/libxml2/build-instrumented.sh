@@ -72,7 +72,9 @@ cd "$build"
   --without-python --without-icu --without-lzma --with-zlib \
   CC=clang-14 CFLAGS="$flags" LDFLAGS="-fsanitize=address,undefined"
 make -s -j"$(nproc)" libxml2.la
-make -s install-libLTLIBRARIES install-data-am install-pkgconfigDATA 2>/dev/null ||
-  make -s install-libLTLIBRARIES install-data
+# The library, its headers and its .pc file; not the programs, which would
+# need building too.
+make -s install-libLTLIBRARIES install-pkgconfigDATA
+make -s -C include install
 echo "== installed: $(ls "$prefix"/lib/libxml2.so* | head -n 1)"
 echo "configure the fuzz build with -DHSFANIM_FUZZ_LIBXML2_PREFIX=$prefix"
