@@ -5,7 +5,8 @@
 // written as XML (roundtrip_xml.h), linted and compiled in memory through
 // the public APIs (model::load, check::check, lower::lower, exact or
 // quantized as the first byte says), opened in runtime-min and played
-// (Player::seek). Invariants, each a trap:
+// (Player::advance_ticks forward, then Player::seek backwards). Invariants,
+// each a trap:
 //   - the document lints without errors and lowers (it is valid by construction);
 //   - the binary opens, and every target the model names is in it;
 //   - at every key tick, half-way between keys, at a fuzzer-chosen fraction
@@ -181,16 +182,28 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::sort(ticks.begin(), ticks.end());
     ticks.erase(std::unique(ticks.begin(), ticks.end()), ticks.end());
 
+    // Forward playback from tick 0 through every sample (what a viewer does,
+    // O(1) per channel and step), then the same ticks again by seek, from the
+    // last back to the first (restart and replay, O(log keys)).
     auto player = rt::Player::create(*program);
     HSFANIM_FUZZ_CHECK(player.has_value());
-    for (const double tick : ticks) {
-        player->seek(tick);
+    const auto check_all = [&](double tick) {
         for (const Sampled& s : animations) {
             if (tick > s.until) continue;
             const auto it = index.find(doc.targets[s.animation->target]);
             HSFANIM_FUZZ_CHECK(it != index.end());
             compare(xml, *s.animation, player->target(it->second), tick, bound);
         }
+    };
+    double at = 0;
+    for (const double tick : ticks) {
+        player->advance_ticks(tick - at);
+        at = tick;
+        check_all(tick);
+    }
+    for (std::size_t i = ticks.size(); i-- > 0;) {
+        player->seek(ticks[i]);
+        check_all(ticks[i]);
     }
     return 0;
 }
