@@ -423,7 +423,18 @@ private:
     void error(xmlErrorPtr e);
     void stop() {
         stopped_ = true;
-        if (ctxt_ != nullptr) xmlStopParser(ctxt_);
+        // Not xmlStopParser: in libxml2 2.9.14 it frees the parser's input at
+        // once (xmlHaltParser), and when called from an element callback the
+        // XSD plug's handler, which runs after ours (startElementNsSplit),
+        // reads the freed buffer (heap-use-after-free; fuzz_lint found it
+        // against an instrumented libxml2, corpus/regress/fuzz_lint/). This
+        // ends the parse as xmlHaltParser does, and leaves the input to
+        // xmlFreeParserCtxt.
+        if (ctxt_ != nullptr) {
+            ctxt_->instate = XML_PARSER_EOF;
+            ctxt_->disableSAX = 1;
+            ctxt_->errNo = XML_ERR_USER_STOP;
+        }
     }
 
     void scan_tag(Offset lt, Offset gt, int nb_attributes, const xmlChar** attributes);
