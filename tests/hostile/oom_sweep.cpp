@@ -15,10 +15,10 @@
 // INTERNAL_ERROR diagnostic, no output file and no temporary file left; and
 // after a failed libxml2 allocation, never exit 0 (2.9.14 sometimes carries
 // on silently). No crash is allowed, except a SIGSEGV/SIGBUS whose faulting
-// instruction is inside libxml2, or inside libc called from libxml2 (its
-// xmlSchemaFreeValidCtxt frees a garbage pointer once allocations keep
-// failing): those are upstream bugs, printed, counted and not gated (the
-// design's rule for them).
+// instruction is inside libxml2, or inside libc or ASan's runtime called from
+// libxml2 (its xmlSchemaFreeValidCtxt frees a garbage pointer once
+// allocations keep failing): those are upstream bugs, printed, counted and
+// not gated (the design's rule for them).
 //
 //   hostile_oom WORKDIR FILE.xml ...
 //
@@ -117,16 +117,23 @@ int invoke(Command command, int argc, char** argv) {
 // In a child: where a fatal signal struck, written to this pipe.
 int g_crash_pipe = -1;
 
+// The C library and the sanitizer runtimes, whose malloc and free a bad
+// pointer faults inside (ASan's free reads the chunk header first).
+bool allocator_runtime(const char* module) {
+    return std::strstr(module, "/libc.so") != nullptr || std::strstr(module, "/libasan.so") != nullptr;
+}
+
 const char* module_of(const void* pc) {
     Dl_info info{};
     return pc != nullptr && ::dladdr(pc, &info) != 0 && info.dli_fname != nullptr ? info.dli_fname : "?";
 }
 
 // "Segmentation fault in /lib/.../libxml2.so.2", or, when the fault is inside
-// the C library (free() of a pointer libxml2 left dangling), "... in
-// libc.so.6 called from libxml2.so.2": the first caller outside libc (and
-// outside our libxml2 allocation hook, when the fault is inside it), found by
-// unwinding from the faulting frame, is the one whose state was bad.
+// the C library or ASan's runtime (free() of a pointer libxml2 left
+// dangling), "... in libc.so.6 called from libxml2.so.2": the first caller
+// outside them (and outside our libxml2 allocation hook, when the fault is
+// inside it), found by unwinding from the faulting frame, is the one whose
+// state was bad.
 void on_fatal_signal(int sig, siginfo_t*, void* context) {
     const void* pc = nullptr;
 #if defined(__x86_64__)
@@ -138,7 +145,7 @@ void on_fatal_signal(int sig, siginfo_t*, void* context) {
 #endif
     const char* where = module_of(pc);
     const char* caller = nullptr;
-    if (std::strstr(where, "/libc.so") != nullptr) {
+    if (allocator_runtime(where)) {
         void* frames[64];
         const int n = ::backtrace(frames, 64);
         int i = 0;
@@ -146,7 +153,7 @@ void on_fatal_signal(int sig, siginfo_t*, void* context) {
         bool hook = oom::in_libxml_hook();
         for (++i; i < n; ++i) {
             const char* m = module_of(frames[i]);
-            if (std::strstr(m, "/libc.so") != nullptr) continue;
+            if (allocator_runtime(m)) continue;
             Dl_info self{};
             if (hook && ::dladdr(reinterpret_cast<const void*>(&on_fatal_signal), &self) != 0 &&
                 std::strcmp(m, self.dli_fname) == 0) {
