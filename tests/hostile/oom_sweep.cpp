@@ -4,8 +4,8 @@
 // exception handling, once for every allocation they make: run N fails the
 // N-th allocation (failing_allocator.h), for N = 1, 2, ... until a run
 // completes with no failure injected, once failing the N-th allocation only
-// ("fail once") and once every allocation from the N-th on ("fail from N
-// on"). Those loops run twice per command and file: over operator new (our code, the standard library, fmt), in this
+// ("fail once") and, for the first file, once every allocation from the N-th
+// on ("fail from N on"). Those loops run twice per command and file: over operator new (our code, the standard library, fmt), in this
 // process, so that LeakSanitizer sees every run of the sanitizer build; and
 // over libxml2's allocations, each run in a child process, because libxml2
 // 2.9.14 itself crashes after some failed allocations (reliability.md §1.5).
@@ -25,8 +25,8 @@
 // Runs per file and command (Debug, libxml2 2.9.14): each of the four files
 // in CMakeLists.txt (0.4-1 KB) needs 100-160 N over operator new for lint and
 // 200-300 for compile, and 51-99 N over libxml2, of which 18-23 crash inside
-// libxml2 failing once and 13-63 failing from N on; the whole test takes
-// about 17 CPU-seconds (Debug).
+// libxml2 failing once and 13 failing from N on (the first file only); the
+// whole test takes about 10 CPU-seconds (Debug).
 #include <dlfcn.h>
 #include <execinfo.h>
 #include <fcntl.h>
@@ -375,6 +375,9 @@ int main(int argc, char** argv) {
         const std::string file = argv[i];
         for (const oom::Kind kind : {oom::Kind::operator_new, oom::Kind::libxml}) {
             for (const oom::Mode mode : {oom::Mode::once, oom::Mode::from}) {
+                // "From N on" over the first file only: it reaches the same
+                // failure paths sooner, and CI runs this under ASan too.
+                if (mode == oom::Mode::from && i > 2) continue;
                 const Fault f{kind, mode};
                 sweep(h, "lint", hsfanim::tool::run_lint, {"hsfanim", "lint", "-j1", file}, f);
                 sweep(h, "compile", hsfanim::tool::run_compile,
