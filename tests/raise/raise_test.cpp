@@ -18,8 +18,8 @@
 #include "hsfanim/fb/hsfanim_generated.h"
 #include "hsfanim/lower/lower.h"
 #include "hsfanim/model/load.h"
-#include "hsfanim/rt/integrity.h"
 #include "lint_string.h"
+#include "sealed.h"
 
 namespace {
 
@@ -59,10 +59,7 @@ std::string round_trip(std::string_view xml) {
 // A finished buffer with its integrity trailer: an .hsfa file.
 std::vector<std::uint8_t> seal(fbs::FlatBufferBuilder& fbb, fbs::Offset<fb::Document> doc) {
     fb::FinishDocumentBuffer(fbb, doc);
-    std::vector<std::uint8_t> out(fbb.GetBufferPointer(), fbb.GetBufferPointer() + fbb.GetSize());
-    out.resize(out.size() + hsfanim::rt::trailer_size);
-    hsfanim::rt::write_trailer(out.data(), fbb.GetSize(), out.data() + fbb.GetSize());
-    return out;
+    return test_support::sealed(fbb);
 }
 
 // Made by hand, as another tool could: a document named `name` whose one

@@ -22,6 +22,7 @@
 #include "hsfanim/rt/keys.h"
 #include "hsfanim/rt/player.h"
 #include "hsfanim/rt/program.h"
+#include "sealed.h"
 
 namespace rt = hsfanim::rt;
 namespace fb = hsfanim::fb;
@@ -85,10 +86,7 @@ std::vector<std::uint8_t> build(const Spec& s) {
     db.add_interpolators(ips);
     db.add_animations(anims);
     b.Finish(db.Finish(), fb::DocumentIdentifier());
-    std::vector<std::uint8_t> out(b.GetBufferPointer(), b.GetBufferPointer() + b.GetSize());
-    out.resize(b.GetSize() + rt::trailer_size);
-    rt::write_trailer(out.data(), b.GetSize(), out.data() + b.GetSize());
-    return out;
+    return test_support::sealed(b);
 }
 
 // Appends the low `n` bits of `v` at bit `pos` (the schema's bit order).

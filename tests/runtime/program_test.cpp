@@ -13,6 +13,7 @@
 #include "hsfanim/rt/integrity.h"
 #include "hsfanim/rt/player.h"
 #include "rt_compile.h"
+#include "sealed.h"
 
 namespace rt = hsfanim::rt;
 namespace fb = hsfanim::fb;
@@ -47,17 +48,7 @@ rt::ErrorCode try_open(const std::vector<std::uint8_t>& bytes) {
     return rt::ErrorCode::ok;
 }
 
-// A FlatBuffer followed by its integrity trailer: an .hsfa file.
-std::vector<std::uint8_t> sealed(const std::uint8_t* data, std::size_t size) {
-    std::vector<std::uint8_t> out(data, data + size);
-    out.resize(size + rt::trailer_size);
-    rt::write_trailer(out.data(), size, out.data() + size);
-    return out;
-}
-
-std::vector<std::uint8_t> sealed(const flatbuffers::FlatBufferBuilder& b) {
-    return sealed(b.GetBufferPointer(), b.GetSize());
-}
+using test_support::sealed;
 
 // The same file with its FlatBuffer changed and the trailer recomputed: what
 // the verifier behind the checksum sees (and what the fuzz targets feed it).

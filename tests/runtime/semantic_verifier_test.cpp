@@ -15,6 +15,7 @@
 #include "hsfanim/fb/hsfanim_generated.h"
 #include "hsfanim/rt/integrity.h"
 #include "hsfanim/rt/program.h"
+#include "sealed.h"
 
 namespace rt = hsfanim::rt;
 namespace fb = hsfanim::fb;
@@ -25,13 +26,7 @@ using Builder = flatbuffers::FlatBufferBuilder;
 
 const fb::FormatVersion v1_0(1, 0);
 
-// The finished buffer of `b`, followed by its integrity trailer.
-std::vector<std::uint8_t> sealed(const Builder& b) {
-    std::vector<std::uint8_t> out(b.GetBufferPointer(), b.GetBufferPointer() + b.GetSize());
-    out.resize(b.GetSize() + rt::trailer_size);
-    rt::write_trailer(out.data(), b.GetSize(), out.data() + b.GetSize());
-    return out;
-}
+using test_support::sealed;
 
 struct Refusal {
     rt::ErrorCode code = rt::ErrorCode::ok;
