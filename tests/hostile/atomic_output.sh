@@ -73,6 +73,31 @@ case_ kill_fsync    'fsync:signal=KILL:when=1'   137 old left
 case_ kill_rename   'rename,renameat,renameat2:signal=KILL:when=1'  137 old left
 case_ kill_dir_sync 'fsync:signal=KILL:when=2'   137 new none
 
+# Killed at every call, not only the first (reliability.md §7 D.1): for each
+# syscall family, the calls a compile makes are counted in a traced run, and
+# the compile is killed at the K-th for every K. The output must then be the
+# old file or the complete new one; a temporary file may be left.
+kill_every() {
+  local family=$1 calls k status
+  "$strace" -f -qq -e trace="$family" -o "$work/$2.trace" "$hsfanim" compile -j1 "$input" -o "$out" >/dev/null 2>&1
+  calls=$(grep -cE "(^|[[:space:]])(${family//,/|})\(" "$work/$2.trace")
+  [ "$calls" -gt 0 ] || { fail "kill_every $2: the traced compile made no $family call"; return; }
+  for ((k = 1; k <= calls; k++)); do
+    rm -f "$work"/.out.hsfa.* "$out"
+    cp "$old" "$out"
+    ("$strace" -f -qq -o /dev/null -e inject="$family:signal=KILL:when=$k" \
+      "$hsfanim" compile -j1 "$input" -o "$out" >"$work/$2.$k.log" 2>&1) 2>/dev/null
+    status=$?
+    [ "$status" -eq 137 ] || fail "kill_every $2: call $k: exit $status, expected 137 (killed)"
+    cmp -s "$out" "$old" || cmp -s "$out" "$fresh" ||
+      fail "kill_every $2: killed at call $k, the output is neither the old file nor the new one"
+  done
+  echo "ok: killed at each of the $calls $2 call(s) of a compile, the output was the old or the new file"
+}
+kill_every write,pwrite64,writev write
+kill_every fsync,fdatasync fsync
+kill_every rename,renameat,renameat2 rename
+
 # New files get the mode any new file gets (umask applied), not mkstemp's 0600.
 for mask in 022 077 002; do
   rm -f "$out"
