@@ -90,3 +90,7 @@ find_program(XMLLINT xmllint REQUIRED)
 add_test(NAME hostile.xsd_shape COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/xsd_shape.sh ${XMLLINT}
                                         ${PROJECT_SOURCE_DIR}/schema/hsfanim.xsd)
 set_tests_properties(hostile.xsd_shape PROPERTIES LABELS hostile TIMEOUT 30)
+
+# load_acceptance_test.cpp (a unit test: the glob puts it into hsfanim_unit_tests)
+# wraps libxml2's external-entity loader to count requests.
+target_link_libraries(hsfanim_unit_tests PRIVATE PkgConfig::LIBXML2)

@@ -18,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <string>
 
 #include "hsfanim/schema/xsd.h"
 #include "xml_reader.h"
@@ -30,8 +31,17 @@ using diag::Location;
 
 // libxml2 must never open anything: no DTD, entity, schema or catalog file,
 // no URL. DOCTYPE is refused before any of these could be asked for; this
-// loader is the second wall.
-xmlParserInputPtr refuse_external(const char*, const char*, xmlParserCtxtPtr) { return nullptr; }
+// loader is the second wall. A refusal is counted, per thread, because
+// libxml2 carries on without a word for some of them (an xs:import it cannot
+// load is a warning; a refused entity, reliability.md §1.2, nothing at all):
+// whatever it built after a refused request is not what the input says.
+thread_local unsigned long t_loader_requests = 0;
+thread_local std::string t_last_request;
+xmlParserInputPtr refuse_external(const char* url, const char*, xmlParserCtxtPtr) {
+    ++t_loader_requests;
+    t_last_request = url != nullptr ? url : "";
+    return nullptr;
+}
 
 struct SchemaCache {
     SchemaCache() = default;
@@ -104,6 +114,7 @@ xmlSchemaPtr schema_for(std::string_view xsd, std::string* error) {
     std::string message;
     xmlSchemaPtr schema = nullptr;
     const unsigned long failures = libxml_allocation_failures();
+    const unsigned long requests = t_loader_requests;
     if (xmlSchemaParserCtxtPtr pc = xmlSchemaNewMemParserCtxt(xsd.data(), static_cast<int>(xsd.size()))) {
         xmlSchemaSetParserStructuredErrors(pc, &collect_schema_error, &message);
         schema = xmlSchemaParse(pc);
@@ -113,6 +124,10 @@ xmlSchemaPtr schema_for(std::string_view xsd, std::string* error) {
         xmlSchemaFree(schema);
         schema = nullptr;
         message = "out of memory in libxml2";
+    } else if (t_loader_requests != requests) {  // compiled without what it names
+        xmlSchemaFree(schema);
+        schema = nullptr;
+        message = "it asks to load '" + t_last_request + "', which is refused";
     }
     if (schema == nullptr && message.empty()) message = "xmlSchemaParse failed";
     while (!message.empty() && message.back() == '\n') message.pop_back();
@@ -283,7 +298,13 @@ std::optional<Document> load_owned(std::string bytes, std::string display_name, 
     } else {
         init_libxml();
     }
+    const unsigned long requests = t_loader_requests;
     auto doc = read_xml(source, schema, options, sink);
+    if (t_loader_requests != requests) {  // DOCTYPE is refused first: this cannot happen, and must not pass
+        sink.report(Code::INTERNAL_ERROR, Location::file(source),
+                    {"libxml2 asked to load '" + t_last_request + "', which is refused"});
+        return std::nullopt;
+    }
     if (!doc && sink.saw_phase(diag::Phase::xml)) {
         if (auto at = hoops_dialect_hint(source->text())) {
             const auto line = source->line_col(*at).line;
