@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <map>
@@ -32,14 +33,15 @@ using diag::Location;
 // libxml2 must never open anything: no DTD, entity, schema or catalog file,
 // no URL. DOCTYPE is refused before any of these could be asked for; this
 // loader is the second wall. A refusal is counted, per thread, because
-// libxml2 carries on without a word for some of them (an xs:import it cannot
-// load is a warning; a refused entity, reliability.md §1.2, nothing at all):
-// whatever it built after a refused request is not what the input says.
+// libxml2 carries on without a word for some of them (a refused entity,
+// reliability.md §1.2): whatever it built after a refused request is not
+// what the input says. The URL is kept for the message in a fixed buffer:
+// this runs inside libxml2, where nothing may throw (bad_alloc).
 thread_local unsigned long t_loader_requests = 0;
-thread_local std::string t_last_request;
+thread_local char t_last_request[256];
 xmlParserInputPtr refuse_external(const char* url, const char*, xmlParserCtxtPtr) {
     ++t_loader_requests;
-    t_last_request = url != nullptr ? url : "";
+    std::snprintf(t_last_request, sizeof t_last_request, "%s", url != nullptr ? url : "");
     return nullptr;
 }
 
@@ -127,7 +129,7 @@ xmlSchemaPtr schema_for(std::string_view xsd, std::string* error) {
     } else if (t_loader_requests != requests) {  // compiled without what it names
         xmlSchemaFree(schema);
         schema = nullptr;
-        message = "it asks to load '" + t_last_request + "', which is refused";
+        message = std::string("it asks to load '") + t_last_request + "', which is refused";
     }
     if (schema == nullptr && message.empty()) message = "xmlSchemaParse failed";
     while (!message.empty() && message.back() == '\n') message.pop_back();
@@ -302,7 +304,7 @@ std::optional<Document> load_owned(std::string bytes, std::string display_name, 
     auto doc = read_xml(source, schema, options, sink);
     if (t_loader_requests != requests) {  // DOCTYPE is refused first: this cannot happen, and must not pass
         sink.report(Code::INTERNAL_ERROR, Location::file(source),
-                    {"libxml2 asked to load '" + t_last_request + "', which is refused"});
+                    {std::string("libxml2 asked to load '") + t_last_request + "', which is refused"});
         return std::nullopt;
     }
     if (!doc && sink.saw_phase(diag::Phase::xml)) {
