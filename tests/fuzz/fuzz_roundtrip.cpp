@@ -9,12 +9,13 @@
 // each a trap:
 //   - the document lints without errors and lowers (it is valid by construction);
 //   - the binary opens, and every target the model names is in it;
-//   - at every key tick, half-way between keys, at a fuzzer-chosen fraction
-//     of every segment and after the end, each channel's state equals what
-//     the model fixes (roundtrip_model.h: keys, linear and SLERP segments,
+//   - at every key tick, at a fuzzer-chosen fraction of every segment (an
+//     input byte / 256: 128 is half-way) and after the end, each channel's
+//     state equals what the model fixes (roundtrip_model.h: keys, linear and SLERP segments,
 //     discrete holds) within float tolerance (plus the quantization bound),
 //     and channels no animation drives keep their defaults.
-// Nested animations are compared only while every ancestor still runs.
+// Each animation is compared at its own samples (and all after the end);
+// nested animations only while every ancestor still runs.
 // FUZZ_ROUNDTRIP_PRINT=1 in the environment prints each input's document.
 #include <algorithm>
 #include <cmath>
@@ -160,50 +161,80 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::vector<Sampled> animations;
     for (const rtp::Animation& a : doc.animations) flatten(a, 1e300, animations);
 
-    // The ticks: every key, half-way between keys, a chosen fraction of each segment, after the end.
-    std::vector<double> ticks;
+    // The samples: each animation at its own key ticks and at one chosen
+    // fraction of each of its segments (the next input byte / 256, so the
+    // half-way point too), and every animation after the end of all. An
+    // animation is compared at its own samples only: comparing every one at
+    // every other's ticks made the work grow with the square of the document
+    // and sampled nothing the format fixes more often.
+    struct Sample {
+        double tick;
+        std::size_t animation;  // into `animations`; all of them: kAll
+        bool operator<(const Sample& o) const { return tick < o.tick || (tick == o.tick && animation < o.animation); }
+        bool operator==(const Sample& o) const { return tick == o.tick && animation == o.animation; }
+    };
+    constexpr std::size_t kAll = ~std::size_t{0};
+    std::vector<Sample> samples;
     double last = 0;
     std::size_t choice = 0;
-    for (const Sampled& s : animations) {
-        for (const rtp::Track& t : s.animation->tracks) {
+    for (std::size_t i = 0; i < animations.size(); ++i) {
+        const rtp::Animation& a = *animations[i].animation;
+        for (const rtp::Track& t : a.tracks) {
             for (std::size_t j = 0; j < t.keys.size(); ++j) {
-                const double at = rtp::key_tick(s.animation->timeline, t.keys.size(), j);
-                ticks.push_back(at);
+                const double at = rtp::key_tick(a.timeline, t.keys.size(), j);
+                samples.push_back({at, i});
                 last = std::max(last, at);
                 if (j + 1 == t.keys.size()) continue;
-                const double next = rtp::key_tick(s.animation->timeline, t.keys.size(), j + 1);
-                ticks.push_back((at + next) / 2);
+                const double next = rtp::key_tick(a.timeline, t.keys.size(), j + 1);
                 const double u = data[choice++ % size] / 256.0;
-                ticks.push_back(at + u * (next - at));
+                samples.push_back({at + u * (next - at), i});
             }
         }
     }
-    ticks.push_back(last + 7);
-    std::sort(ticks.begin(), ticks.end());
-    ticks.erase(std::unique(ticks.begin(), ticks.end()), ticks.end());
+    samples.push_back({last + 7, kAll});
+    std::sort(samples.begin(), samples.end());
+    samples.erase(std::unique(samples.begin(), samples.end()), samples.end());
 
     // Forward playback from tick 0 through every sample (what a viewer does,
     // O(1) per channel and step), then the same ticks again by seek, from the
     // last back to the first (restart and replay, O(log keys)).
     auto player = rt::Player::create(*program);
     HSFANIM_FUZZ_CHECK(player.has_value());
-    const auto check_all = [&](double tick) {
-        for (const Sampled& s : animations) {
-            if (tick > s.until) continue;
-            const auto it = index.find(doc.targets[s.animation->target]);
-            HSFANIM_FUZZ_CHECK(it != index.end());
-            compare(xml, *s.animation, player->target(it->second), tick, bound);
+    const auto check_one = [&](const Sampled& s, double tick) {
+        if (tick > s.until) return;
+        const auto it = index.find(doc.targets[s.animation->target]);
+        HSFANIM_FUZZ_CHECK(it != index.end());
+        compare(xml, *s.animation, player->target(it->second), tick, bound);
+    };
+    // The samples [first, end) share one tick.
+    const auto check_at = [&](std::size_t first, std::size_t end) {
+        for (std::size_t k = first; k < end; ++k) {
+            if (samples[k].animation != kAll) {
+                check_one(animations[samples[k].animation], samples[k].tick);
+                continue;
+            }
+            for (const Sampled& s : animations) check_one(s, samples[k].tick);
         }
     };
+    const auto same_tick_end = [&](std::size_t first) {
+        std::size_t end = first + 1;
+        while (end < samples.size() && samples[end].tick == samples[first].tick) ++end;
+        return end;
+    };
     double at = 0;
-    for (const double tick : ticks) {
-        player->advance_ticks(tick - at);
-        at = tick;
-        check_all(tick);
+    for (std::size_t k = 0; k < samples.size();) {
+        const std::size_t end = same_tick_end(k);
+        player->advance_ticks(samples[k].tick - at);
+        at = samples[k].tick;
+        check_at(k, end);
+        k = end;
     }
-    for (std::size_t i = ticks.size(); i-- > 0;) {
-        player->seek(ticks[i]);
-        check_all(ticks[i]);
+    for (std::size_t end = samples.size(); end > 0;) {
+        std::size_t first = end - 1;
+        while (first > 0 && samples[first - 1].tick == samples[end - 1].tick) --first;
+        player->seek(samples[first].tick);
+        check_at(first, end);
+        end = first;
     }
     return 0;
 }
