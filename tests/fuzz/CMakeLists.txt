@@ -101,20 +101,23 @@ endif()
 # Random corruption behind the checksum (reliability.md §7 B.3): resealed
 # 1-8-byte overwrites of every frozen binary (corruption_sweep.cpp). The bar,
 # 200 000 per file, in optimised builds; Debug and sanitizer builds (CI's dev
-# and asan) sweep fewer, as each mutant costs 10-50 times more there.
-add_executable(corruption_sweep corruption_sweep.cpp)
-target_include_directories(corruption_sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(corruption_sweep PRIVATE hsfanim::rt)
-hsfanim_warnings(corruption_sweep)
-add_dependencies(fuzz-targets corruption_sweep)  # the fuzz preset replays it too, under ASan and UBSan
-file(GLOB frozen_binaries ${PROJECT_SOURCE_DIR}/corpus/binary/v1/*.hsfa)
-list(SORT frozen_binaries)
-set(mutants 200000)
-if(HSFANIM_SANITIZE)
-  set(mutants 4000)
-elseif(CMAKE_BUILD_TYPE STREQUAL "Debug")
-  set(mutants 20000)
+# and asan) sweep fewer, as each mutant costs 10-50 times more there. Not in
+# the fuzz builds: the asan workflow already sweeps under ASan and UBSan, and
+# fuzz_runtime mutates the same binaries there.
+if(NOT HSFANIM_FUZZ_WITH_LIBFUZZER AND NOT HSFANIM_FUZZ_WITH_AFL)
+  add_executable(corruption_sweep corruption_sweep.cpp)
+  target_include_directories(corruption_sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(corruption_sweep PRIVATE hsfanim::rt)
+  hsfanim_warnings(corruption_sweep)
+  file(GLOB frozen_binaries ${PROJECT_SOURCE_DIR}/corpus/binary/v1/*.hsfa)
+  list(SORT frozen_binaries)
+  set(mutants 200000)
+  if(HSFANIM_SANITIZE)
+    set(mutants 4000)
+  elseif(CMAKE_BUILD_TYPE STREQUAL "Debug")
+    set(mutants 20000)
+  endif()
+  set(HSFANIM_CORRUPTION_MUTANTS ${mutants} CACHE STRING "Mutants per file of the fuzz.corruption test")
+  add_test(NAME fuzz.corruption COMMAND corruption_sweep ${HSFANIM_CORRUPTION_MUTANTS} ${frozen_binaries})
+  set_tests_properties(fuzz.corruption PROPERTIES LABELS fuzz TIMEOUT 900)
 endif()
-set(HSFANIM_CORRUPTION_MUTANTS ${mutants} CACHE STRING "Mutants per file of the fuzz.corruption test")
-add_test(NAME fuzz.corruption COMMAND corruption_sweep ${HSFANIM_CORRUPTION_MUTANTS} ${frozen_binaries})
-set_tests_properties(fuzz.corruption PROPERTIES LABELS fuzz TIMEOUT 900)

@@ -29,6 +29,13 @@ endforeach()
 add_test(NAME hostile.many_errors_cap COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/many_errors.sh $<TARGET_FILE:hsfanim> ${CMAKE_CURRENT_BINARY_DIR}/work/many_errors_cap)
 set_tests_properties(hostile.many_errors_cap PROPERTIES LABELS hostile TIMEOUT 300)
 
+# Label `large`: the tests that lint files of many MB (the size cap at 16 MiB,
+# 200 000 errors) for time and memory bars set for builds without
+# sanitizers. CI's asan workflow leaves them to the dev one (CMakePresets.json),
+# where they cost a third as much; its unit tests still read an 11 MB input
+# under ASan and UBSan ("reader: inputs above libxml2's 10 MB look-ahead limit").
+set_tests_properties(hostile.size_cap hostile.many_errors hostile.many_errors_cap PROPERTIES LABELS "hostile;large")
+
 # Product bugs these tests found (the cases marked KNOWN_BUG in hostile_lint.cpp), as expected
 # failures: the test passes while each still reproduces and fails once one is fixed, so that the
 # fixed case is moved to its group.
