@@ -32,8 +32,9 @@ set_tests_properties(hostile.many_errors_cap PROPERTIES LABELS hostile TIMEOUT 3
 # Label `large`: the tests that lint files of many MB (the size cap at 16 MiB,
 # 200 000 errors) for time and memory bars set for builds without
 # sanitizers. CI's asan workflow leaves them to the dev one (CMakePresets.json),
-# where they cost a third as much; its unit tests still read an 11 MB input
-# under ASan and UBSan ("reader: inputs above libxml2's 10 MB look-ahead limit").
+# where they cost half as much (43 s against 88 s, one at a time); its unit
+# tests still read an 11 MB input under ASan and UBSan ("reader: inputs above
+# libxml2's 10 MB look-ahead limit").
 set_tests_properties(hostile.size_cap hostile.many_errors hostile.many_errors_cap PROPERTIES LABELS "hostile;large")
 
 # Product bugs these tests found (the cases marked KNOWN_BUG in hostile_lint.cpp), as expected
