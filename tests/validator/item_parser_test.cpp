@@ -247,6 +247,79 @@ TEST_CASE("item_parser: only keys with modifiers or a string have an extra entry
     CHECK(p.diags().empty());
 }
 
+// Every element's vectors stay in the model to the end of the run: they are
+// collected in the parser's own storage and copied once, at their size.
+TEST_CASE("item_parser: an element of few items leaves no spare room in its vectors") {
+    Parse p("[0 1 2] [b 3 4 5] \"SPATH:a\" 6 * [d 7 8 9]");
+    const Interpolator ip = p.keys();
+    CHECK(ip.keys.size() == 6);
+    CHECK(ip.keys.capacity() == ip.keys.size());
+    CHECK(ip.numbers.size() == 10);
+    CHECK(ip.numbers.capacity() == ip.numbers.size());
+    CHECK(ip.key_extras.size() == 4);
+    CHECK(ip.key_extras.capacity() == ip.key_extras.size());
+
+    Parse q("0 [d 10] 20 30 [l 40]");
+    const Timeline t = q.timeline();
+    CHECK(t.entries.size() == 5);
+    CHECK(t.entries.capacity() == t.entries.size());
+    CHECK(t.entry_modifiers.size() == 2);
+    CHECK(t.entry_modifiers.capacity() == t.entry_modifiers.size());
+}
+
+// Beyond a sample of items, the rest goes straight into the element's vectors,
+// sized from the sample: the items read before and after must index the same
+// numbers and extras either way.
+TEST_CASE("item_parser: many items, and elements parsed one after another, keep their own values") {
+    std::string text;
+    for (int i = 0; i < 300; ++i) {
+        if (i % 7 == 0) text += "[b ";
+        else text += "[";
+        text += std::to_string(i) + " " + std::to_string(i + 1) + " " + std::to_string(i + 2) + "] ";
+        if (i % 50 == 0) text += "\"S" + std::to_string(i) + "\" ";
+    }
+    const std::string second = "[d 5 6 7] [8 9 10]";
+    Parse p(text + second);
+    const auto first_end = static_cast<Offset>(text.size());
+    const Interpolator a = p.keys(0, first_end);
+    const Interpolator b = p.keys(first_end, p.size());
+    REQUIRE(a.keys.size() == 306);
+    std::size_t key = 0;
+    for (int i = 0; i < 300; ++i, ++key) {
+        const Key& k = a.keys[key];
+        REQUIRE(k.count == 3);
+        CHECK(numbers_of(a, k) == std::vector<double>{double(i), double(i + 1), double(i + 2)});
+        CHECK(a.modifiers_of(k).curve == (i % 7 == 0 ? Curve::hermite : Curve::unset));
+        if (i % 50 == 0) {
+            ++key;
+            CHECK(a.text_of(a.keys[key]) == "S" + std::to_string(i));
+        }
+    }
+    REQUIRE(b.keys.size() == 2);
+    CHECK(numbers_of(b, b.keys[0]) == std::vector<double>{5, 6, 7});
+    CHECK(b.modifiers_of(b.keys[0]).curve == Curve::discrete);
+    CHECK(numbers_of(b, b.keys[1]) == std::vector<double>{8, 9, 10});
+    CHECK(b.modifiers_of(b.keys[1]).empty());
+    CHECK(b.key_extras.size() == 1);
+    CHECK(p.diags().empty());
+}
+
+TEST_CASE("item_parser: keys parsed into an interpolator that has some are appended") {
+    Parse p("[b 1 2 3] \"S\" [4 5 6] [d 7 8 9]");
+    Interpolator ip;
+    const auto split = static_cast<Offset>(p.source->text().find("[4"));
+    p.parser.keys(0, split, "/Animdef/Animation/PosInterpolator", ip);
+    p.parser.keys(split, p.size(), "/Animdef/Animation/PosInterpolator", ip);
+    REQUIRE(ip.keys.size() == 4);
+    CHECK(numbers_of(ip, ip.keys[0]) == std::vector<double>{1, 2, 3});
+    CHECK(ip.modifiers_of(ip.keys[0]).curve == Curve::hermite);
+    CHECK(ip.text_of(ip.keys[1]) == "S");
+    CHECK(numbers_of(ip, ip.keys[2]) == std::vector<double>{4, 5, 6});
+    CHECK(ip.modifiers_of(ip.keys[2]).empty());
+    CHECK(numbers_of(ip, ip.keys[3]) == std::vector<double>{7, 8, 9});
+    CHECK(ip.modifiers_of(ip.keys[3]).curve == Curve::discrete);
+}
+
 TEST_CASE("item_parser: only timeline entries with modifiers have an extra entry") {
     Parse p("0 [d 10] 20");
     const Timeline t = p.timeline();

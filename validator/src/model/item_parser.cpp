@@ -456,8 +456,10 @@ public:
         std::string_view text, const PosMap& map)
         : source_(source), sink_(sink), path_(path), text_(text), map_(map), lex_(text) {}
 
-    void keys(Interpolator& out);
-    void timeline(Timeline& out);
+    /// Appends the keys of the range to `out`, through `scratch` (see the definition).
+    void keys(Interpolator& out, Interpolator& scratch);
+    /// Appends the timeline entries to `out`, through `scratch` (see the definition).
+    void timeline(Timeline& out, Timeline& scratch);
     void modifiers(Modifiers& out);
 
 private:
@@ -574,6 +576,8 @@ private:
     bool apply_word(Modifiers& m, std::string_view w, std::size_t pos);
     Status group(Modifiers& m, std::size_t open);
     Status key_item(std::vector<double>& numbers, Key& key, KeyExtra& extra);
+    void read_keys(Interpolator& out, Interpolator*& dst);
+    void read_timeline(Timeline& out);
     void keep_extra(Interpolator& out, Key& key);
     Status tick_item(TimelineEntry& e, Modifiers& m, std::size_t open, bool& have_tick);
     bool read_tick(const Token& t, std::int64_t& tick);
@@ -855,11 +859,36 @@ Status Run::tick_item(TimelineEntry& e, Modifiers& m, std::size_t open, bool& ha
     }
 }
 
-void Run::keys(Interpolator& out) {
-    // Reserve once, from the density of the first items, rather than regrowing vectors that
-    // may reach tens of millions of entries (or pre-scanning the whole range to count them).
+// Moves what `from` holds to the end of `to` (empty, or `from`'s items would index the wrong
+// numbers and extras), allocating each vector once, at its exact size.
+void append_keys(Interpolator& to, Interpolator& from) {
+    to.keys.insert(to.keys.end(), from.keys.begin(), from.keys.end());
+    to.numbers.insert(to.numbers.end(), from.numbers.begin(), from.numbers.end());
+    to.key_extras.insert(to.key_extras.end(), std::make_move_iterator(from.key_extras.begin()),
+                         std::make_move_iterator(from.key_extras.end()));
+}
+
+void Run::keys(Interpolator& out, Interpolator& scratch) {
+    // Items go to `scratch`, whose vectors the ItemParser keeps from element to element, until
+    // a sample of them is read; then `out` is sized once from the sample's density (rather than
+    // regrown, or the whole range pre-scanned: a range may hold tens of millions of items) and
+    // the rest goes straight into it. Most elements end before the sample and are copied once
+    // into vectors of their exact size. Growing `out` from empty took about twenty allocations
+    // per element, with spare room left at the end: malloc was an eighth of lint's time on a
+    // keyframes document (perf) and the spare room a quarter of the heap (massif).
+    const bool direct = !out.keys.empty() || !out.numbers.empty() || !out.key_extras.empty();
+    scratch.keys.clear();
+    scratch.numbers.clear();
+    scratch.key_extras.clear();
+    Interpolator* dst = direct ? &out : &scratch;
+    read_keys(out, dst);
+    if (dst != &out) append_keys(out, *dst);
+}
+
+void Run::read_keys(Interpolator& out, Interpolator*& dst) {
     const std::size_t keys_at = out.keys.size();
     const std::size_t numbers_at = out.numbers.size();
+    const std::size_t extras_at = out.key_extras.size();
     constexpr std::size_t sample = 64;
     const auto extrapolate = [&](std::size_t have, std::size_t done) {
         return have + have * (text_.size() - done) / done + have / 8 + 1;
@@ -876,24 +905,29 @@ void Run::keys(Interpolator& out) {
             report(Code::ITEM_SYNTAX, t.begin, {"unterminated string"});
             return;
         }
-        if (out.keys.size() - keys_at == sample && t.begin > 0) {
+        if (dst->keys.size() - keys_at == sample && t.begin > 0) {
             out.keys.reserve(keys_at + extrapolate(sample, t.begin));
-            out.numbers.reserve(numbers_at + extrapolate(out.numbers.size() - numbers_at, t.begin));
+            out.numbers.reserve(numbers_at + extrapolate(dst->numbers.size() - numbers_at, t.begin));
+            out.key_extras.reserve(extras_at + extrapolate(dst->key_extras.size() - extras_at, t.begin));
+            if (dst != &out) {
+                append_keys(out, *dst);
+                dst = &out;
+            }
         }
-        Key& key = out.keys.emplace_back();
+        Key& key = dst->keys.emplace_back();
         key.at = at(t.begin);
-        key.first = static_cast<std::uint32_t>(out.numbers.size());
+        key.first = static_cast<std::uint32_t>(dst->numbers.size());
         if (t.kind == Tok::open) {
-            const Status s = key_item(out.numbers, key, extra_);
+            const Status s = key_item(dst->numbers, key, extra_);
             if (!finish(s, t.begin)) {
-                out.numbers.resize(key.first);
-                out.keys.pop_back();
+                dst->numbers.resize(key.first);
+                dst->keys.pop_back();
                 extra_ = KeyExtra{};
                 return;
             }
             key.refused = s == Status::failed;
             key.end = map_.end_at(last_end_ - 1);
-            keep_extra(out, key);
+            keep_extra(*dst, key);
             continue;
         }
         key.end = map_.end_at(t.end - 1);
@@ -905,7 +939,7 @@ void Run::keys(Interpolator& out) {
         } else if (looks_numeric(w)) {
             const Lexed v = lex_number(w);
             if (v.status == NumStatus::ok) {
-                out.numbers.push_back(v.value);
+                dst->numbers.push_back(v.value);
                 key.count = 1;
             } else {
                 report(Code::NUMBER_INVALID, t.begin, {std::string(w), reason(v.status)});
@@ -920,13 +954,24 @@ void Run::keys(Interpolator& out) {
             extra_.text.assign(w);
             extra_.text_at = key.at;
         }
-        keep_extra(out, key);
+        keep_extra(*dst, key);
     }
 }
 
-void Run::timeline(Timeline& out) {
-    // Ticks are short ("0 10 20"); cap the guess so a huge malformed range cannot reserve much.
-    out.entries.reserve(out.entries.size() + std::min<std::size_t>(text_.size() / 3 + 1, 4096));
+void Run::timeline(Timeline& out, Timeline& scratch) {
+    // As for keys: entries go to `scratch`, then once into vectors of their exact size.
+    const bool direct = !out.entries.empty() || !out.entry_modifiers.empty();
+    scratch.entries.clear();
+    scratch.entry_modifiers.clear();
+    Timeline& dst = direct ? out : scratch;
+    read_timeline(dst);
+    if (&dst != &out) {
+        out.entries.assign(dst.entries.begin(), dst.entries.end());
+        out.entry_modifiers.assign(dst.entry_modifiers.begin(), dst.entry_modifiers.end());
+    }
+}
+
+void Run::read_timeline(Timeline& out) {
     for (;;) {
         const Token t = next();
         switch (t.kind) {
@@ -1090,13 +1135,13 @@ ItemParser::ItemParser(const diag::SourcePtr& source, diag::DiagnosticSink& sink
 
 void ItemParser::timeline(Offset begin, Offset end, const std::string& path, Timeline& out) {
     with_text(source_, begin, end, [&](std::string_view text, const PosMap& map) {
-        Run(source_, sink_, path, text, map).timeline(out);
+        Run(source_, sink_, path, text, map).timeline(out, timeline_scratch_);
     });
 }
 
 void ItemParser::keys(Offset begin, Offset end, const std::string& path, Interpolator& out) {
     with_text(source_, begin, end, [&](std::string_view text, const PosMap& map) {
-        Run(source_, sink_, path, text, map).keys(out);
+        Run(source_, sink_, path, text, map).keys(out, keys_scratch_);
     });
 }
 

@@ -47,12 +47,14 @@ public:
     /// `source` and `sink` must outlive the parser.
     ItemParser(const diag::SourcePtr& source, diag::DiagnosticSink& sink);
 
-    /// Parses a Timeline's content [begin, end) into `out.entries`. Every
+    /// Parses a Timeline's content [begin, end) into `out.entries`, appending
+    /// (vectors that were empty end at their exact size). Every
     /// entry is an integer tick, bare (10) or bracketed with modifiers ([d 10]).
     void timeline(Offset begin, Offset end, const std::string& path, Timeline& out);
 
-    /// Parses an interpolator's content [begin, end) into `out.keys` and
-    /// `out.numbers`.
+    /// Parses an interpolator's content [begin, end) into `out.keys`,
+    /// `out.numbers` and `out.key_extras`, appending (vectors that were empty
+    /// end at their exact size when the range holds few items).
     void keys(Offset begin, Offset end, const std::string& path, Interpolator& out);
 
     /// Parses a Modifiers attribute value [begin, end): a list of modifiers,
@@ -62,6 +64,10 @@ public:
 private:
     const diag::SourcePtr& source_;
     diag::DiagnosticSink& sink_;
+    // Where items are collected before they are copied, at their exact count,
+    // into the element's vectors; kept from call to call for their storage.
+    Interpolator keys_scratch_;
+    Timeline timeline_scratch_;
 };
 
 /// Parses one number in the grammar above; nullopt when malformed, not
