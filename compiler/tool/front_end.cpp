@@ -1,7 +1,12 @@
 #include "front_end.h"
 
+#include <malloc.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <iostream>
 
 #include "commands.h"
@@ -57,6 +62,47 @@ std::optional<int> start_front_end(const char* command, const Options& o, const 
         return exit_internal;
     }
     return std::nullopt;
+}
+
+// Page faults were the largest cost of linting a large file: the model is
+// several times the file's size, written once into fresh memory, and each
+// 4 KiB page of it faulted on first touch (perf: a quarter of the time in
+// the kernel's fault path, and most of malloc's and the item parser's own
+// time on the stores that touch a new page). The system leaves transparent
+// huge pages to madvise, and glibc's malloc asks for them only under a
+// tunable read at start-up (glibc.malloc.hugetlb), so the heap is prepared
+// here: malloc is told to keep a pad of the expected model size above its
+// top, made to grow the heap once by it, and the grown range is advised.
+// Blocks above the mmap threshold would be mapped apart from the heap, out
+// of the advice: the threshold is raised to its maximum. The heap is not
+// trimmed below the pad, which is returned at exit; untouched, it is only
+// address space.
+void prepare_heap(const std::vector<std::string>& files) {
+    constexpr std::size_t kMin = std::size_t{32} << 20;
+    constexpr std::size_t kMmapMax = std::size_t{32} << 20;  // glibc's ceiling for M_MMAP_THRESHOLD
+    constexpr std::size_t kHuge = std::size_t{2} << 20;
+    constexpr std::size_t kModelPerByte = 12;  // a markup-dense model is about 11 times its file, keyframes 5
+    if (files.size() != 1 || files[0] == "-") return;
+    struct stat st {};
+    if (::stat(files[0].c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return;
+    const auto size = static_cast<std::size_t>(st.st_size);
+    if (size < kMin) return;
+    // mallopt takes an int: the pad is at most 2 GiB.
+    const std::size_t pad = std::min<std::size_t>(size, INT32_MAX / kModelPerByte) * kModelPerByte;
+    if (mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMmapMax)) == 0) return;
+    if (mallopt(M_TOP_PAD, static_cast<int>(pad)) == 0) return;
+    (void)mallopt(M_TRIM_THRESHOLD, INT32_MAX);
+    // A block larger than the top chunk makes malloc grow the heap, by the block and the pad.
+    const auto before = reinterpret_cast<std::uintptr_t>(::sbrk(0));
+    void* probe = std::malloc(mallinfo2().keepcost + 4096);
+    const auto after = reinterpret_cast<std::uintptr_t>(::sbrk(0));
+    const std::uintptr_t begin =
+        (std::max(before, reinterpret_cast<std::uintptr_t>(probe)) + kHuge - 1) & ~(kHuge - 1);
+    const std::uintptr_t end = after & ~(kHuge - 1);
+    if (probe != nullptr && after > before && end > begin) {
+        (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    }
+    std::free(probe);
 }
 
 std::optional<model::Document> lint_file(const std::string& path, const FrontEnd& front, FileResult& r) {

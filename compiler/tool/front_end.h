@@ -38,6 +38,15 @@ struct FrontEnd {
 [[nodiscard]] std::optional<int> start_front_end(const char* command, const Options& options,
                                                  const ReportOptions& report, FrontEnd& out);
 
+/// Prepares the process's heap for building the model of `files` on this
+/// thread: when there is one input, a regular file of at least 32 MiB, the
+/// heap is grown once for it and advised into transparent huge pages, so
+/// that building the model takes a page fault per 2 MiB rather than per
+/// 4 KiB. Call on the main thread before anything large is allocated, and
+/// before lint_file. Advice only: it changes no result, and does nothing
+/// where the system does not follow it.
+void prepare_heap(const std::vector<std::string>& files);
+
 /// Loads and checks one file, reporting into `result`; returns the document
 /// when it could be read and was well-formed (it may still have errors).
 /// Never throws: an exception becomes INTERNAL_ERROR.

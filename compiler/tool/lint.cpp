@@ -50,6 +50,7 @@ int run_lint(int argc, char** argv) {
     if (auto status = start_front_end("lint", o, report, front)) return *status;
 
     const std::vector<std::string> files = expand_inputs(o.positional(), ".xml");
+    prepare_heap(files);
     std::vector<FileResult> results;
     results.reserve(files.size());
     for (const std::string& f : files) results.emplace_back(f, report.sink);
