@@ -273,8 +273,7 @@ TEST_CASE("item_parser: an element of few items leaves no spare room in its vect
 TEST_CASE("item_parser: many items, and elements parsed one after another, keep their own values") {
     std::string text;
     for (int i = 0; i < 300; ++i) {
-        if (i % 7 == 0) text += "[b ";
-        else text += "[";
+        text += i % 7 == 0 ? "[b " : "[";
         text += std::to_string(i) + " " + std::to_string(i + 1) + " " + std::to_string(i + 2) + "] ";
         if (i % 50 == 0) text += "\"S" + std::to_string(i) + "\" ";
     }
