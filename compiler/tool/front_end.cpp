@@ -71,16 +71,16 @@ std::optional<int> start_front_end(const char* command, const Options& o, const 
 // time on the stores that touch a new page). The system leaves transparent
 // huge pages to madvise, and glibc's malloc asks for them only under a
 // tunable read at start-up (glibc.malloc.hugetlb), so the heap is prepared
-// here: malloc is told to keep a pad of the expected model size above its
-// top, made to grow the heap once by it, and the grown range is advised.
-// Blocks above the mmap threshold would be mapped apart from the heap, out
-// of the advice: the threshold is raised to its maximum. The heap is not
-// trimmed below the pad, which is returned at exit; untouched, it is only
-// address space.
+// here: malloc is made to grow the heap once by a pad of the expected model
+// size, the grown range is advised, and free() is told not to give it back
+// (it is returned at exit; untouched, it is only address space). Blocks
+// above the mmap threshold would be mapped apart from the heap, out of the
+// advice: the threshold is raised to its maximum.
 void prepare_heap(const std::vector<std::string>& files) {
     constexpr std::size_t kMin = std::size_t{32} << 20;
-    constexpr std::size_t kMmapMax = std::size_t{32} << 20;  // glibc's ceiling for M_MMAP_THRESHOLD
-    constexpr std::size_t kHuge = std::size_t{2} << 20;
+    constexpr int kMmapMax = 32 << 20;       // glibc's ceiling for M_MMAP_THRESHOLD
+    constexpr int kDefaultTopPad = 128 << 10;  // mallopt(3)
+    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
     constexpr std::size_t kModelPerByte = 12;  // a markup-dense model is about 11 times its file, keyframes 5
     if (files.size() != 1 || files[0] == "-") return;
     struct stat st {};
@@ -89,18 +89,20 @@ void prepare_heap(const std::vector<std::string>& files) {
     if (size < kMin) return;
     // mallopt takes an int: the pad is at most 2 GiB.
     const std::size_t pad = std::min<std::size_t>(size, INT32_MAX / kModelPerByte) * kModelPerByte;
-    if (mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMmapMax)) == 0) return;
-    if (mallopt(M_TOP_PAD, static_cast<int>(pad)) == 0) return;
-    (void)mallopt(M_TRIM_THRESHOLD, INT32_MAX);
+    if (mallopt(M_MMAP_THRESHOLD, kMmapMax) == 0) return;
     // A block larger than the top chunk makes malloc grow the heap, by the block and the pad.
+    // The pad is for this growth only: were it kept, every later growth would ask for as
+    // much again, which a limit on address space (ulimit -v) could refuse.
     const auto before = reinterpret_cast<std::uintptr_t>(::sbrk(0));
+    if (mallopt(M_TOP_PAD, static_cast<int>(pad)) == 0) return;
     void* probe = std::malloc(mallinfo2().keepcost + 4096);
+    (void)mallopt(M_TOP_PAD, kDefaultTopPad);
     const auto after = reinterpret_cast<std::uintptr_t>(::sbrk(0));
-    const std::uintptr_t begin =
-        (std::max(before, reinterpret_cast<std::uintptr_t>(probe)) + kHuge - 1) & ~(kHuge - 1);
-    const std::uintptr_t end = after & ~(kHuge - 1);
-    if (probe != nullptr && after > before && end > begin) {
-        (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    if (probe != nullptr && after > before) {
+        (void)mallopt(M_TRIM_THRESHOLD, INT32_MAX);  // free() keeps the grown heap
+        const std::uintptr_t begin = (before + kHuge - 1) & ~(kHuge - 1);
+        const std::uintptr_t end = after & ~(kHuge - 1);
+        if (end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
     }
     std::free(probe);
 }
