@@ -82,13 +82,15 @@ void prepare_heap(const std::vector<std::string>& files) {
     constexpr int kDefaultTopPad = 128 << 10;  // mallopt(3)
     constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
     constexpr std::size_t kModelPerByte = 12;  // a markup-dense model is about 11 times its file, keyframes 5
+    constexpr std::size_t kMaxPad = std::size_t{1} << 30;
     if (files.size() != 1 || files[0] == "-") return;
     struct stat st {};
     if (::stat(files[0].c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return;
     const auto size = static_cast<std::size_t>(st.st_size);
     if (size < kMin) return;
-    // mallopt takes an int: the pad is at most 2 GiB.
-    const std::size_t pad = std::min<std::size_t>(size, INT32_MAX / kModelPerByte) * kModelPerByte;
+    // At most 1 GiB: free() trims a top chunk of INT32_MAX bytes or more (mallopt's
+    // largest threshold), which would give the whole pad back at the first free.
+    const std::size_t pad = std::min(size * kModelPerByte, kMaxPad);
     if (mallopt(M_MMAP_THRESHOLD, kMmapMax) == 0) return;
     // A block larger than the top chunk makes malloc grow the heap, by the block and the pad.
     // The pad is for this growth only: were it kept, every later growth would ask for as
