@@ -330,8 +330,8 @@ json to_json(const rt::Program& program) {
                      {"value_delay", x->value_delay()},
                      {"delay", x->delay()}});
         }
-        j["sensors"].push_back(json{{"name", text(s->name())},
-                                    {"active", s->active()},
+        // Sensor.name is deprecated (not written since format 1.2's writers), so not printed.
+        j["sensors"].push_back(json{{"active", s->active()},
                                     {"delay", s->delay()},
                                     {"conditions", conditions},
                                     {"actions", actions}});

@@ -347,7 +347,7 @@ TEST_CASE("lower: animations in pre-order with parents, subtrees and inherited p
     CHECK(a(2)->interpolator_count() == 1);
 }
 
-TEST_CASE("lower: sensors keep known events and actions, resolve references, drop unknown types") {
+TEST_CASE("lower: sensors keep known events and actions, resolve references, drop unknown types and names") {
     const Compiled c = ok(R"(<Animdef>
   <Animation Name="door" Target="SPATH:MODEL/door" Active="0"><Timeline>0 10</Timeline>
     <PosInterpolator>[0 0 0] [1 0 0]</PosInterpolator>
@@ -370,7 +370,11 @@ TEST_CASE("lower: sensors keep known events and actions, resolve references, dro
     const fb::Document& d = c.doc();
     REQUIRE(d.sensors()->size() == 2);
     const fb::Sensor* s = d.sensors()->Get(0);
-    CHECK(str(s->name()) == "first");
+    // Sensor.name (field 0, deprecated) is not written: SSR:second and SSR:first are indices.
+    for (flatbuffers::uoffset_t k = 0; k < 2; ++k) {
+        const auto* table = reinterpret_cast<const flatbuffers::Table*>(d.sensors()->Get(k));
+        CHECK(table->GetOptionalFieldOffset(flatbuffers::FieldIndexToOffset(0)) == 0);
+    }
     CHECK_FALSE(s->active());
     CHECK(s->delay() == 3);
     REQUIRE(s->conditions()->size() == 2);

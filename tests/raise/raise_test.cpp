@@ -171,6 +171,33 @@ TEST_CASE("raise: binaries that no document compiles to are refused") {
     CHECK(refused(hand_made("new", "k", 1, 9)).find("format version 1.9, newer than") != std::string::npos);
 }
 
+TEST_CASE("raise: sensors that SSR: names are named after their index, the others unnamed") {
+    // Sensor names are not stored (schema: Sensor.name is deprecated); the
+    // references are indices, which the generated names resolve back to.
+    const std::string xml = round_trip(R"(<Animdef>
+  <Sensor Name="arm">
+    <Condition Target="SPATH:MODEL/b" Event="ONLCLICK"/>
+    <Action Target="SSR:fire" Type="ACTIVATE"/>
+  </Sensor>
+  <Sensor Name="unused">
+    <Condition Target="SSR:arm" Event="ONSENSORACTIVE"/>
+    <Action Type="INFOTEXT" Value="armed"/>
+  </Sensor>
+  <Sensor Name="fire" Active="0">
+    <Condition Target="SPATH:MODEL/c" Event="ONLCLICK"/>
+    <Action Type="DOACTION" Value="go"/>
+  </Sensor>
+</Animdef>)");
+    CHECK(xml.find(R"(<Sensor Name="s0">)") != std::string::npos);
+    CHECK(xml.find(R"(Target="SSR:s2")") != std::string::npos);
+    CHECK(xml.find(R"(Target="SSR:s0")") != std::string::npos);
+    CHECK(xml.find(R"(<Sensor Name="s2" Active="0">)") != std::string::npos);
+    CHECK(xml.find("<Sensor>") != std::string::npos);  // the second: nothing names it
+    CHECK(xml.find(R"(Name="arm")") == std::string::npos);
+    CHECK(xml.find("SSR:arm") == std::string::npos);
+    CHECK(xml.find("unused") == std::string::npos);
+}
+
 TEST_CASE("raise: modifiers all keys share become the Modifiers attribute") {
     const std::string xml = round_trip(R"(<Animdef>
   <Animation Name="a" Target="SPATH:MODEL/a">

@@ -150,7 +150,7 @@ TEST_CASE("semantic verifier: a shared-subtable bomb is refused by the verifier'
     Builder b;
     auto condition = fb::CreateCondition(b, fb::Event::OnLClick);
     const std::vector<flatbuffers::Offset<fb::Condition>> conditions(999, condition);
-    auto sensor = fb::CreateSensor(b, 0, true, 0, b.CreateVector(conditions));
+    auto sensor = fb::CreateSensor(b, true, 0, b.CreateVector(conditions));
     const std::vector<flatbuffers::Offset<fb::Sensor>> sensors(999, sensor);
     auto sv = b.CreateVector(sensors);
     fb::DocumentBuilder db(b);

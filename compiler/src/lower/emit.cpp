@@ -192,7 +192,6 @@ private:
     }
 
     fbs::Offset<fb::Sensor> sensor(const PlanSensor& s) {
-        const auto name = str(s.name);
         const auto conditions = tables(s.conditions, [&](const PlanCondition& c) {
             const auto value = str(c.value);
             return fb::CreateCondition(fbb_, c.event, c.target.kind, c.target.index, value, c.invert,
@@ -205,7 +204,7 @@ private:
             return fb::CreateAction(fbb_, a.type, type_name, a.target.kind, a.target.index, target_text,
                                     value, a.value_delay, a.delay);
         });
-        return fb::CreateSensor(fbb_, name, s.active, s.delay, conditions, actions);
+        return fb::CreateSensor(fbb_, s.active, s.delay, conditions, actions);
     }
 
     fbs::FlatBufferBuilder fbb_;

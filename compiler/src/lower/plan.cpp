@@ -267,7 +267,6 @@ private:
     void sensors() {
         for (const model::Sensor& s : root_node().sensors) {
             PlanSensor p;
-            p.name = s.name.text;
             p.active = s.active.value_or(1) != 0;
             if (auto d = time_value(s.delay.value_or(0), s.delay.value_at, "Delay", s.path + "/@Delay",
                                     refusal_)) {

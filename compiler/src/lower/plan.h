@@ -135,8 +135,9 @@ struct PlanAction {
     std::uint32_t delay = 0;
 };
 
+// A Sensor's Name is not stored: its only use, SSR: references, is resolved
+// into `PlanRef` indices (schema: Sensor.name is deprecated).
 struct PlanSensor {
-    std::string name;
     bool active = true;
     std::uint32_t delay = 0;
     std::vector<PlanCondition> conditions;

@@ -65,6 +65,7 @@ public:
             !plan_targets(doc_, uses(), targets_, why_)) {
             return std::nullopt;
         }
+        referenced_sensors_ = referenced_sensors();
         if (!root()) return std::nullopt;
         return Raised{out_.take(), decoded_};
     }
@@ -267,16 +268,29 @@ private:
         return true;
     }
 
-    // SSR:name resolves (trimmed) to the first sensor of that name.
-    std::optional<std::string> sensor_reference(std::size_t s) const {
-        const auto* name = at(doc_.sensors(), s)->name();
-        if (name == nullptr || name->size() == 0 || trim(name->string_view()) != name->string_view())
-            return std::nullopt;
-        for (std::size_t k = 0; k < s; ++k) {
-            const auto* other = at(doc_.sensors(), k)->name();
-            if (other != nullptr && other->string_view() == name->string_view()) return std::nullopt;
+    // Sensor names are not stored (schema: Sensor.name is deprecated), and
+    // only SSR: references need one: a referenced sensor is named after its
+    // index ("s3"), which no other sensor's name can equal (the others are
+    // unnamed); lowering resolves the reference back to the index and drops
+    // the name again.
+    static std::string sensor_name(std::size_t s) { return "s" + std::to_string(s); }
+
+    // Which sensors a Condition or Action names (SSR:), by index.
+    std::vector<bool> referenced_sensors() const {
+        std::vector<bool> out(len(doc_.sensors()), false);
+        const auto mark = [&out](fb::RefKind kind, std::int32_t target) {
+            if (kind == fb::RefKind::Sensor) out[static_cast<std::size_t>(target)] = true;
+        };
+        for (std::size_t k = 0; k < len(doc_.sensors()); ++k) {
+            const fb::Sensor& x = *at(doc_.sensors(), k);
+            for (std::size_t c = 0; c < len(x.conditions()); ++c) {
+                mark(at(x.conditions(), c)->target_kind(), at(x.conditions(), c)->target());
+            }
+            for (std::size_t a = 0; a < len(x.actions()); ++a) {
+                mark(at(x.actions(), a)->target_kind(), at(x.actions(), a)->target());
+            }
         }
-        return "SSR:" + name->str();
+        return out;
     }
 
     // The Target attribute of a Condition or Action; fails when no text names it.
@@ -289,7 +303,7 @@ private:
                 text = names_.reference(static_cast<std::size_t>(index));
                 break;
             case fb::RefKind::Sensor:
-                text = sensor_reference(static_cast<std::size_t>(index));
+                text = "SSR:" + sensor_name(static_cast<std::size_t>(index));
                 break;
             case fb::RefKind::Target: {
                 const std::string& ref = targets_.references[static_cast<std::size_t>(index)];
@@ -306,7 +320,7 @@ private:
         const fb::Sensor& x = *at(doc_.sensors(), s);
         const std::string what = "sensor " + std::to_string(s);
         out_.start("Sensor");
-        if (!text_attribute("Name", x.name(), what + "'s name")) return false;
+        if (referenced_sensors_[s]) out_.attribute("Name", sensor_name(s));
         if (!x.active()) out_.attribute("Active", "0");
         if (x.delay() != 0) out_.attribute("Delay", integer_text(x.delay()));
         if (len(x.conditions()) == 0 && len(x.actions()) == 0) {
@@ -384,6 +398,7 @@ private:
     Why& why_;
     AnimationNames names_;
     TargetPlan targets_;
+    std::vector<bool> referenced_sensors_;
     XmlWriter out_;
     std::size_t decoded_ = 0;
 };
