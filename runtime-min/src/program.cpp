@@ -52,6 +52,7 @@
 // to hold through restarts (channels.cpp capture()).
 #include "hsfanim/rt/program.h"
 
+#include <bit>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -98,10 +99,19 @@ fbs::uoffset_t u(std::size_t i) { return static_cast<fbs::uoffset_t>(i); }
 // checksum); only when one says no do the checks below walk the items one by
 // one to name the first fault, so the messages are those of the item checks.
 
-// Whether every float is within max_key_value (so finite too).
+// Whether every float is within max_key_value (so finite too). On the bits:
+// for every float but NaN, |x| orders as its bits without the sign do, and a
+// NaN's are above every finite one's, so this is key_value_in_range() on each
+// item. The compiler left the float comparisons scalar (comiss, setb: a
+// quarter of the interpolator pass in a profile); integer ones it vectorises.
 bool all_key_values_in_range(const float* v, std::size_t n) {
-    unsigned bad = 0;
-    for (std::size_t i = 0; i < n; ++i) bad |= key_value_in_range(v[i]) ? 0U : 1U;
+    constexpr std::uint32_t max_bits = std::bit_cast<std::uint32_t>(max_key_value);
+    std::uint32_t bad = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint32_t bits;
+        std::memcpy(&bits, v + i, sizeof bits);
+        bad |= (bits & 0x7fffffffU) > max_bits ? 1U : 0U;
+    }
     return bad == 0;
 }
 
@@ -110,28 +120,6 @@ bool all_unit_quaternions(const float* v, std::size_t n) {
     unsigned bad = 0;
     for (std::size_t q = 0; q + 3 < n; q += 4) {
         bad |= unit(v[q], v[q + 1], v[q + 2], v[q + 3]) ? 0U : 1U;
-    }
-    return bad == 0;
-}
-
-// T1 of plain ticks: every tick below 2^31 and above the previous one.
-bool ticks_increase(const std::uint32_t* t, std::size_t n) {
-    if (n == 0) return true;
-    unsigned bad = t[0] > max_time ? 1U : 0U;
-    for (std::size_t k = 1; k < n; ++k) bad |= (t[k] > max_time ? 1U : 0U) | (t[k] <= t[k - 1] ? 1U : 0U);
-    return bad == 0;
-}
-
-// T1 of any ticks (T3 checked), read through Ticks (a 64-bit load per
-// packed tick).
-bool ticks_increase(const Ticks& ticks) {
-    const std::size_t n = ticks.size();
-    unsigned bad = 0;
-    std::uint32_t prev = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-        const std::uint32_t t = ticks[k];
-        bad |= (t > max_time ? 1U : 0U) | (k > 0 && t <= prev ? 1U : 0U);
-        prev = t;
     }
     return bad == 0;
 }
@@ -253,8 +241,7 @@ private:
             if (!packed_ticks(*t, i)) return false;
             const Ticks ticks(*t);
             if (ticks.empty()) return fail("T1: timeline %zu has no ticks", i);
-            const bool increase = t->tick_count() != 0 ? ticks_increase(ticks)
-                                                       : ticks_increase(t->ticks()->data(), t->ticks()->size());
+            const bool increase = ticks.increase_up_to(max_time);
             for (std::uint32_t k = 0; k < ticks.size() && !increase; ++k) {
                 if (ticks[k] > max_time) return fail("T1: timeline %zu has a tick of 2^31 or more", i);
                 if (k > 0 && ticks[k] <= ticks[k - 1]) return fail("T1: timeline %zu has ticks that do not increase", i);

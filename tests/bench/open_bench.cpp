@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "failure.h"
+#include "hsfanim/fb/hsfanim_generated.h"
+#include "hsfanim/rt/integrity.h"
 #include "hsfanim/rt/program.h"
 #include "inputs.h"
 
@@ -30,6 +32,31 @@ void open_program(benchmark::State& state, const std::string& path) {
     state.counters["file_bytes"] = static_cast<double>(bytes.size());
 }
 
+// The stages of open on their own, so that a profile's split can be checked
+// against them: the trailer's CRC-32C, then the FlatBuffers verifier with the
+// options Program::open gives it (open minus both is the invariant passes).
+void checksum(benchmark::State& state, const std::string& path) {
+    const std::vector<std::uint8_t> bytes = read_file(path);
+    for (auto _ : state) benchmark::DoNotOptimize(rt::crc32c(bytes.data(), bytes.size() - rt::trailer_size));
+    state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes.size()));
+}
+
+void verify(benchmark::State& state, const std::string& path) {
+    const std::vector<std::uint8_t> bytes = read_file(path);
+    const std::size_t size = bytes.size() - rt::trailer_size;
+    flatbuffers::Verifier::Options limits;
+    limits.max_depth = 16;
+    limits.max_tables = static_cast<flatbuffers::uoffset_t>(size / 4 + 1);
+    for (auto _ : state) {
+        flatbuffers::Verifier verifier(bytes.data(), size, limits);
+        if (!fb::VerifyDocumentBuffer(verifier)) {
+            fail(state, "the FlatBuffers verifier refuses the file");
+            break;
+        }
+    }
+    state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes.size()));
+}
+
 void copy_bytes(benchmark::State& state, const std::string& path) {
     const std::vector<std::uint8_t> bytes = read_file(path);
     std::vector<std::uint8_t> copy(bytes.size(), 1);  // touched: no page faults while timed
@@ -47,6 +74,8 @@ void copy_bytes(benchmark::State& state, const std::string& path) {
 void register_open_benchmarks(const Inputs& inputs) {
     if (inputs.hsfa.empty()) return;
     benchmark::RegisterBenchmark("open", open_program, inputs.hsfa)->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark("open_stage_crc", checksum, inputs.hsfa)->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark("open_stage_verifier", verify, inputs.hsfa)->Unit(benchmark::kMillisecond)->UseRealTime();
     benchmark::RegisterBenchmark("open_peer_memcpy", copy_bytes, inputs.hsfa)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();

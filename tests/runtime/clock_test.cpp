@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -183,4 +184,64 @@ TEST_CASE("rt: packed ticks of every width read as their bits, up to the stream'
         const rt::Ticks t = rt::Ticks::packed(packed.data(), count, 5, bits);
         for (std::uint32_t j = 0; j < count; ++j) CHECK_MESSAGE(t[j] == want[j], "bits " << bits << " tick " << j);
     }
+}
+
+namespace {
+
+// `values` packed in `bits` each, as T3 lays them out (exactly ceil(n * bits / 8) bytes).
+std::vector<std::uint8_t> pack_ticks(const std::vector<std::uint32_t>& values, unsigned bits) {
+    std::vector<std::uint8_t> packed((values.size() * bits + 7) / 8);
+    for (std::size_t j = 0; j < values.size(); ++j) {
+        for (unsigned b = 0; b < bits; ++b) {
+            const std::uint64_t at = std::uint64_t{j} * bits + b;
+            if (((values[j] >> b) & 1U) != 0) packed[at / 8] = static_cast<std::uint8_t>(packed[at / 8] | (1U << (at % 8)));
+        }
+    }
+    return packed;
+}
+
+// T1 read tick by tick through operator[]: what increase_up_to must answer.
+bool increase_by_index(const rt::Ticks& t, std::uint32_t max) {
+    for (std::size_t k = 0; k < t.size(); ++k) {
+        if (t[k] > max || (k > 0 && t[k] <= t[k - 1])) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+TEST_CASE("rt: increase_up_to answers T1 as the ticks read one by one do, at every width and position") {
+    for (unsigned bits = 2; bits <= 32; ++bits) {
+        const std::uint64_t top = (std::uint64_t{1} << bits) - 1;
+        const auto n = static_cast<std::uint32_t>(std::min<std::uint64_t>(29, top + 1));
+        std::vector<std::uint32_t> fields(n);  // increasing from 0 to top
+        for (std::uint32_t j = 0; j < n; ++j) fields[j] = static_cast<std::uint32_t>(j * top / (n - 1));
+        const std::vector<std::uint8_t> packed = pack_ticks(fields, bits);
+        const std::uint32_t base = bits == 32 ? 0 : 7;  // 7 + a 32-bit top would wrap
+        const rt::Ticks t = rt::Ticks::packed(packed.data(), n, base, bits);
+        const std::uint32_t last = t.back();
+        CHECK_MESSAGE(t.increase_up_to(last), "bits " << bits);
+        CHECK_MESSAGE(!t.increase_up_to(last - 1), "bits " << bits);
+        CHECK(t.increase_up_to(last) == increase_by_index(t, last));
+        // A tick equal to the one before, at every position: the 64-bit loads and the tail alike.
+        for (std::uint32_t j = 1; j < n; ++j) {
+            std::vector<std::uint32_t> broken = fields;
+            broken[j] = broken[j - 1];
+            const std::vector<std::uint8_t> bytes = pack_ticks(broken, bits);
+            const rt::Ticks b = rt::Ticks::packed(bytes.data(), n, base, bits);
+            CHECK_MESSAGE(!b.increase_up_to(0xffffffffU), "bits " << bits << " tick " << j);
+            CHECK(b.increase_up_to(0xffffffffU) == increase_by_index(b, 0xffffffffU));
+        }
+    }
+    // A base that wraps: base + field is taken modulo 2^32, as operator[] takes it.
+    const std::vector<std::uint8_t> wrap = pack_ticks({0, 1, 2}, 8);
+    const rt::Ticks w = rt::Ticks::packed(wrap.data(), 3, 0xffffffffU, 8);
+    CHECK(w.increase_up_to(0xffffffffU) == increase_by_index(w, 0xffffffffU));
+    CHECK(!w.increase_up_to(0xffffffffU));
+    // Plain ticks: the same answers.
+    const std::array<std::uint32_t, 4> up{1, 5, 9, 12}, flat{1, 5, 5, 12};
+    CHECK(rt::Ticks::plain(up).increase_up_to(12));
+    CHECK(!rt::Ticks::plain(up).increase_up_to(11));
+    CHECK(!rt::Ticks::plain(flat).increase_up_to(100));
+    CHECK(rt::Ticks::plain(std::span<const std::uint32_t>()).increase_up_to(0));
 }

@@ -49,6 +49,10 @@ public:
         std::memcpy(&word, packed_ + (pos >> 3), sizeof word);
         return base_ + static_cast<std::uint32_t>((word >> (pos & 7U)) & ((std::uint64_t{1} << bits_) - 1U));
     }
+    /// Whether every tick is at most `max` and above the one before it (T1
+    /// with max = max_time): one pass, O(size()), for Program::open, which
+    /// checks millions of ticks in a large program.
+    [[nodiscard]] bool increase_up_to(std::uint32_t max) const;
     /// The smallest j in [first, size()) with tick j >= r, or size(): a
     /// binary search, O(log size()).
     [[nodiscard]] std::size_t lower_bound(std::size_t first, double r) const;
