@@ -301,6 +301,7 @@ int run_compile(int argc, char** argv) {
 
     const std::vector<std::string> files = expand_inputs(o.positional(), ".xml");
     if (files.empty()) return usage_error("compile", "no .xml files in the given directories");
+    prepare_heap(files);
     std::vector<std::string> outputs;
     if (out) {
         bool several = files.size() > 1;
