@@ -139,7 +139,9 @@ class Invariants {
 public:
     Invariants(const fb::Document& d, Error* e) : d_(d), e_(e) {}
 
-    bool check() { return document() && targets() && timelines() && interpolators() && animations() && sensors(); }
+    bool check() {
+        return document() && counts() && targets() && timelines() && interpolators() && animations() && sensors();
+    }
 
 private:
     bool fail(const char* fmt, ...) __attribute__((format(printf, 2, 3))) {
@@ -156,6 +158,34 @@ private:
     bool document() {
         if (d_.ticks_per_second() == 0) return fail("D2: ticks_per_second is 0");
         return true;
+    }
+
+    // C1, first: every later pass, Player::create and every frame are linear
+    // in these counts, and the verifier bounds none of the sums (a range of
+    // interpolators is two integers, so any number of animations may name the
+    // same thousands of them) and only the sizes of the vectors (size / 4
+    // tables, which at 256 MiB is 64 million shared Target tables). Summed in
+    // 64 bits: a uint32 sum of channels could wrap.
+    bool counts() {
+        const auto above = [this](std::uint64_t n, const char* what) {
+            if (n <= max_count) return false;
+            fail("C1: the program has %llu %s, more than the %u a player holds", static_cast<unsigned long long>(n),
+                 what, max_count);
+            return true;
+        };
+        std::uint64_t sub_targets = 0, channels = 0, conditions = 0, actions = 0;
+        if (above(len(d_.targets()), "targets") || above(len(d_.animations()), "animations") ||
+            above(len(d_.sensors()), "sensors")) {
+            return false;
+        }
+        for (std::size_t i = 0; i < len(d_.targets()); ++i) sub_targets += len(d_.targets()->Get(u(i))->sub_targets());
+        for (std::size_t i = 0; i < len(d_.animations()); ++i) channels += d_.animations()->Get(u(i))->interpolator_count();
+        for (std::size_t i = 0; i < len(d_.sensors()); ++i) {
+            conditions += len(d_.sensors()->Get(u(i))->conditions());
+            actions += len(d_.sensors()->Get(u(i))->actions());
+        }
+        return !above(sub_targets, "sub-targets") && !above(channels, "channels (interpolators of animations and instances)") &&
+               !above(conditions, "conditions") && !above(actions, "actions");
     }
 
     bool targets() {

@@ -40,7 +40,7 @@ add_executable(hsfanim_bench
   play_bench.cpp)
 target_compile_definitions(hsfanim_bench PRIVATE HSFANIM_BENCH_XSD="${PROJECT_SOURCE_DIR}/schema/hsfanim.xsd")
 target_link_libraries(hsfanim_bench PRIVATE benchmark::benchmark hsfanim::check hsfanim::lower hsfanim::rt
-                                            hsfanim::schema_fbs PkgConfig::LIBXML2)
+                                            hsfanim::schema_fbs hsfanim::schema_xsd PkgConfig::LIBXML2)
 hsfanim_warnings(hsfanim_bench)
 
 add_test(NAME bench.smoke

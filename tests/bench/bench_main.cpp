@@ -1,11 +1,13 @@
 // hsfanim_bench: the in-process benchmarks of issue 7 (Google Benchmark).
 //
 //   hsfanim_bench [--benchmark_...] [--xml=LABEL=FILE.xml ...] [--hsfa=FILE.hsfa] [--rig=RIG.hsfa]
+//                 [--rig-limit=RIG.hsfa]
 //
 // Each group runs for the inputs given: --xml lint, compile and their libxml2
 // peer (lint_bench.cpp), --hsfa open against memcpy (open_bench.cpp), --rig
 // playback against streaming the keys (play_bench.cpp; RIG.hsfa is
-// hsfanim_rig's output, compiled). tests/bench/run gives all of them and
+// hsfanim_rig's output, compiled), --rig-limit one frame of a rig at the
+// count limit (reliability.md §7 B.7). tests/bench/run gives all of them and
 // turns the JSON into the table of docs/bench.md; CI runs each once on tiny
 // inputs (smoke_test.cmake). Figures are ratios to the peer in the same run,
 // never assertions.
@@ -22,7 +24,8 @@
 namespace {
 
 constexpr const char* kUsage =
-    "Usage: hsfanim_bench [--benchmark_...] [--xml=LABEL=FILE.xml ...] [--hsfa=FILE.hsfa] [--rig=RIG.hsfa]\n";
+    "Usage: hsfanim_bench [--benchmark_...] [--xml=LABEL=FILE.xml ...] [--hsfa=FILE.hsfa] [--rig=RIG.hsfa]\n"
+    "                     [--rig-limit=RIG.hsfa]\n";
 
 }  // namespace
 
@@ -40,6 +43,8 @@ int main(int argc, char** argv) {
             inputs.hsfa = value("--hsfa=");
         } else if (a.starts_with("--rig=")) {
             inputs.rig = value("--rig=");
+        } else if (a.starts_with("--rig-limit=")) {
+            inputs.rig_limit = value("--rig-limit=");
         } else {
             std::fprintf(stderr, "hsfanim_bench: unexpected argument '%s'\n%s", argv[i], kUsage);
             return 2;

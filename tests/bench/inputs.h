@@ -16,6 +16,7 @@ struct Inputs {
     std::vector<Xml> xml;  // --xml=LABEL=FILE.xml, any number: lint, compile and the libxml2 peer
     std::string hsfa;      // --hsfa=FILE.hsfa: open against memcpy
     std::string rig;       // --rig=FILE.hsfa (hsfanim_rig, compiled): playback and the streaming floor
+    std::string rig_limit; // --rig-limit=FILE.hsfa: a rig of rt::max_count channels, one frame of it
 };
 
 /// The bytes of `path`; throws std::runtime_error naming it when it cannot be read.

@@ -7,6 +7,9 @@
 //   - compile/LABEL: the same, then check::resolve and lower::lower, what
 //     `hsfanim compile` does per file, short of writing it.
 //   - lint_peer_xmlreader/LABEL: the peer.
+//   - schema_compile: compiling the embedded XSD, what model::initialize
+//     does once at start-up (reliability.md §7 E.2: under 50 ms), with the
+//     same libxml2 calls.
 // Each iteration starts from the bytes in memory; bytes_per_second compares them.
 #include <benchmark/benchmark.h>
 #include <libxml/xmlreader.h>
@@ -23,6 +26,7 @@
 #include "hsfanim/diag/sink.h"
 #include "hsfanim/lower/lower.h"
 #include "hsfanim/model/load.h"
+#include "hsfanim/schema/xsd.h"
 #include "inputs.h"
 
 namespace hsfanim::bench {
@@ -111,12 +115,28 @@ void xmlreader_xsd(benchmark::State& state, const std::string& path) {
     finish(state, text.size());
 }
 
+void schema_compile(benchmark::State& state) {
+    const std::string_view xsd = schema::xsd();
+    for (auto _ : state) {
+        xmlSchemaParserCtxtPtr parser = xmlSchemaNewMemParserCtxt(xsd.data(), static_cast<int>(xsd.size()));
+        xmlSchemaPtr schema = parser != nullptr ? xmlSchemaParse(parser) : nullptr;
+        xmlSchemaFreeParserCtxt(parser);
+        if (schema == nullptr) {
+            fail(state, "the embedded schema does not compile");
+            break;
+        }
+        xmlSchemaFree(schema);
+    }
+    state.counters["xsd_bytes"] = static_cast<double>(xsd.size());
+}
+
 }  // namespace
 
 void register_lint_benchmarks(const Inputs& inputs) {
     if (inputs.xml.empty()) return;
     diag::DiagnosticSink sink;
     if (!model::initialize(model::LoadOptions{}, sink)) throw std::runtime_error("the embedded schema does not compile");
+    benchmark::RegisterBenchmark("schema_compile", schema_compile)->Unit(benchmark::kMillisecond)->UseRealTime();
     for (const Inputs::Xml& x : inputs.xml) {
         benchmark::RegisterBenchmark(("lint/" + x.label).c_str(), lint, x.path)->Unit(benchmark::kMillisecond)->UseRealTime();
         benchmark::RegisterBenchmark(("compile/" + x.label).c_str(), compile, x.path)

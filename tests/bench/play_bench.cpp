@@ -7,6 +7,10 @@
 //   - play_peer_stream_keys: the hardware's floor, every key of every
 //     channel summed from memory in order; per_channel is the time of one
 //     channel's key pair (what a frame of forward playback reads), averaged.
+//   - play_frame_at_limit: play_forward on a rig of as many channels as a
+//     program may have (rt::max_count, on a third as many animations and
+//     targets): one frame of the most playback work a file can ask for
+//     (reliability.md §7 B.7), in milliseconds against a 60 Hz frame.
 // allocs_per_iteration counts the operator new calls of the Player's calls
 // in the timed loop (none are allowed while playing).
 #include <benchmark/benchmark.h>
@@ -159,10 +163,16 @@ void stream_keys(benchmark::State& state, const std::string& path) {
 }  // namespace
 
 void register_play_benchmarks(const Inputs& inputs) {
-    if (inputs.rig.empty()) return;
-    benchmark::RegisterBenchmark("play_forward", play_forward, inputs.rig)->UseRealTime();
-    benchmark::RegisterBenchmark("play_seek", play_seek, inputs.rig)->UseRealTime();
-    benchmark::RegisterBenchmark("play_peer_stream_keys", stream_keys, inputs.rig)->UseRealTime();
+    if (!inputs.rig.empty()) {
+        benchmark::RegisterBenchmark("play_forward", play_forward, inputs.rig)->UseRealTime();
+        benchmark::RegisterBenchmark("play_seek", play_seek, inputs.rig)->UseRealTime();
+        benchmark::RegisterBenchmark("play_peer_stream_keys", stream_keys, inputs.rig)->UseRealTime();
+    }
+    if (!inputs.rig_limit.empty()) {
+        benchmark::RegisterBenchmark("play_frame_at_limit", play_forward, inputs.rig_limit)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    }
 }
 
 }  // namespace hsfanim::bench

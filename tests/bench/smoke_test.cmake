@@ -16,7 +16,7 @@ run(${RIG} --animations 10 --keys 5 -o ${WORK}/rig.xml)
 run(${HSFANIM} compile ${WORK}/rig.xml -o ${WORK}/rig.hsfa)
 run(${BENCH} --benchmark_min_time=0 --benchmark_format=json --benchmark_out=${WORK}/bench.json
              --xml=keyframes=${WORK}/keyframes.xml --xml=markup=${WORK}/markup.xml
-             --hsfa=${WORK}/keyframes.hsfa --rig=${WORK}/rig.hsfa)
+             --hsfa=${WORK}/keyframes.hsfa --rig=${WORK}/rig.hsfa --rig-limit=${WORK}/rig.hsfa)
 file(READ ${WORK}/bench.json json)
 string(JSON count LENGTH "${json}" benchmarks)
 set(names "")
@@ -31,7 +31,8 @@ foreach(i RANGE ${last})
   list(APPEND names ${name})
 endforeach()
 foreach(expected lint/keyframes compile/keyframes lint_peer_xmlreader/keyframes lint/markup compile/markup
-                 lint_peer_xmlreader/markup open open_peer_memcpy play_forward play_seek play_peer_stream_keys)
+                 lint_peer_xmlreader/markup schema_compile open open_stage_crc open_stage_verifier open_peer_memcpy
+                 play_forward play_seek play_peer_stream_keys play_frame_at_limit)
   if(NOT "${expected}" IN_LIST names)
     message(FATAL_ERROR "hsfanim_bench ran no benchmark ${expected}; it ran: ${names}")
   endif()

@@ -12,6 +12,7 @@
 
 #include "hsfanim/check/labels.h"
 #include "hsfanim/check/limits.h"
+#include "hsfanim/check/player_counts.h"
 #include "hsfanim/check/sensor_vocabulary.h"
 
 #include <array>
@@ -97,11 +98,20 @@ public:
         sensors();
         plan_.targets = targets_.take();
         plan_.strings = strings_.take();
+        counts();
         return std::move(plan_);
     }
 
 private:
     const model::Animdef& root_node() const { return doc_.animdef; }
+
+    // What a player holds (check::kMaxPlayerCount, rt::max_count): the
+    // checker's LIMIT_COUNT, refused here when that error was ignored.
+    void counts() {
+        for (const check::CountExcess& e : check::player_count_excesses(doc_, resolved_)) {
+            refusal_.refuse(Code::LIMIT_COUNT, e.at, e.args(), e.path);
+        }
+    }
 
     void root() {
         const model::Animdef& r = root_node();

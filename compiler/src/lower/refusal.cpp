@@ -16,6 +16,8 @@ static_assert(hsfanim::check::kMaxKeyValue == double{hsfanim::rt::max_key_value}
 static_assert(hsfanim::check::kMaxTcb == double{hsfanim::rt::max_tcb}, "check::kMaxTcb and rt::max_tcb must be equal");
 static_assert(hsfanim::check::kMaxTime == hsfanim::rt::max_time && hsfanim::check::kMaxLoop == hsfanim::rt::max_time,
               "check::kMaxTime and kMaxLoop must be rt::max_time, the largest time and Loop runtime-min opens");
+static_assert(hsfanim::check::kMaxPlayerCount == hsfanim::rt::max_count,
+              "check::kMaxPlayerCount and rt::max_count must be equal");
 
 namespace hsfanim::lower {
 

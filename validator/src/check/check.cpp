@@ -16,6 +16,7 @@ bool check(const model::Document& doc, const CheckOptions& options, diag::Diagno
         check_references(ctx);
         check_instancing(ctx);
         check_sensors(ctx);
+        check_limits(ctx);
         if (options.hoops) check_hoops(ctx);
     }
     return sink.errors() == errors_before;

@@ -48,6 +48,7 @@ void check_animations(const Context& ctx);
 void check_references(const Context& ctx);
 void check_instancing(const Context& ctx);
 void check_sensors(const Context& ctx);
+void check_limits(const Context& ctx);
 void check_hoops(const Context& ctx);
 
 }  // namespace hsfanim::check

@@ -56,6 +56,18 @@ inline constexpr float max_tcb = 10.0F;
 /// Whether `v` is within max_tcb (false for NaN and infinities).
 [[nodiscard]] constexpr bool tcb_in_range(float v) { return v >= -max_tcb && v <= max_tcb; }
 
+/// The most targets, sub-targets (of all targets), animations, channels
+/// (the interpolators of every animation, an instance counting its
+/// source's), sensors, conditions and actions (of all sensors) a program may
+/// have, each (2^20). A Player's state, sized once in Player::create, and
+/// one frame's work grow with them; the FlatBuffers verifier bounds only the
+/// vectors' sizes (and by the file's size), not these sums. Program::open
+/// refuses a file above any of them (invariant C1). hsfanim/check/limits.h's
+/// kMaxPlayerCount is the same (a static_assert in
+/// compiler/src/lower/refusal.cpp keeps them equal), so lint reports it
+/// first (LIMIT_COUNT).
+inline constexpr std::uint32_t max_count = std::uint32_t{1} << 20;
+
 /// The format version this runtime plays (major) and was written against (minor).
 inline constexpr std::uint16_t known_major = 1;
 inline constexpr std::uint16_t known_minor = 2;  // 1.1: quantized keys; 1.2: decimal keys, packed ticks (keys.h, ticks.h)

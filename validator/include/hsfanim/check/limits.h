@@ -41,6 +41,12 @@ inline constexpr std::int64_t kMaxLoop = kMaxTime;
     return std::to_string(above);
 }
 
+/// The most animations, channels, targets, sub-targets, sensors, conditions
+/// and actions a document may have, each (2^20): what one runtime-min Player
+/// holds (rt::max_count, which a static_assert in
+/// compiler/src/lower/refusal.cpp keeps equal). Above: LIMIT_COUNT.
+inline constexpr std::int64_t kMaxPlayerCount = std::int64_t{1} << 20;
+
 /// The largest magnitude of a key value: every number of a key of Pos,
 /// Trail, Scale, Color, AxisRot (degrees) and Matrix, and of a TargetObject's
 /// Pivot and Scale (QuatRot keys and Rotation are normalised to unit length,

@@ -1,0 +1,160 @@
+// Invariant C1 (schema/hsfanim.fbs; reliability.md §7 B.7): what one Player
+// holds. Buffers built by hand whose vectors are offsets to one shared table,
+// so that a few MB name a million targets, animations, sensors, conditions,
+// actions or sub-targets, and a few hundred KB a thousand animations that
+// each play the same thousand interpolators. Each count opens at
+// rt::max_count and is refused one above it, with C1 named; the FlatBuffers
+// verifier (size / 4 tables) passes every one of them, and before C1 the
+// sums were taken in 32 bits by Player::create.
+#include <doctest/doctest.h>
+
+#include <string>
+#include <vector>
+
+#include "hsfanim/fb/hsfanim_generated.h"
+#include "hsfanim/rt/player.h"
+#include "hsfanim/rt/program.h"
+#include "sealed.h"
+
+namespace rt = hsfanim::rt;
+namespace fb = hsfanim::fb;
+
+namespace {
+
+using Builder = flatbuffers::FlatBufferBuilder;
+template <class T>
+using Offsets = std::vector<flatbuffers::Offset<T>>;
+
+const fb::FormatVersion v1_2(1, 2);
+
+constexpr std::uint32_t kMax = rt::max_count;
+
+std::string refusal(const std::vector<std::uint8_t>& bytes) {
+    rt::Error e;
+    if (rt::Program::open(bytes.data(), bytes.size(), &e)) return "opens";
+    return std::string(rt::to_string(e.code)) + ": " + e.message;
+}
+
+void finish(Builder& b, fb::DocumentBuilder& db) {
+    db.add_format_version(&v1_2);
+    b.Finish(db.Finish(), fb::DocumentIdentifier());
+}
+
+// `animations` animations (one shared table) that each play the same
+// `interpolators` interpolators (one shared table) of timeline 0.
+std::vector<std::uint8_t> channels(std::uint32_t animations, std::uint32_t interpolators) {
+    Builder b;
+    const std::vector<std::uint32_t> ticks{0, 10};
+    const Offsets<fb::Timeline> timelines{fb::CreateTimelineDirect(b, &ticks)};
+    const std::vector<float> values{0, 0, 0, 1, 2, 3};
+    const auto vv = b.CreateVector(values);
+    fb::InterpolatorBuilder ib(b);
+    ib.add_kind(fb::InterpolatorKind::Pos);
+    ib.add_key_count(2);
+    ib.add_values(vv);
+    const Offsets<fb::Interpolator> ips(interpolators, ib.Finish());
+    fb::AnimationBuilder ab(b);
+    ab.add_timeline(0);
+    ab.add_first_interpolator(0);
+    ab.add_interpolator_count(interpolators);
+    const Offsets<fb::Animation> as(animations, ab.Finish());
+    const auto tlv = b.CreateVector(timelines);
+    const auto ipv = b.CreateVector(ips);
+    const auto av = b.CreateVector(as);
+    fb::DocumentBuilder db(b);
+    db.add_timelines(tlv);
+    db.add_interpolators(ipv);
+    db.add_animations(av);
+    finish(b, db);
+    return test_support::sealed(b);
+}
+
+// `n` targets (one shared table), with `subs` sub-targets (one shared table) in one vector.
+std::vector<std::uint8_t> targets(std::uint32_t n, std::uint32_t subs) {
+    Builder b;
+    const Offsets<fb::SubTarget> st(subs, fb::CreateSubTarget(b));
+    const auto sv = subs == 0 ? 0 : b.CreateVector(st);
+    const Offsets<fb::Target> ts(n, fb::CreateTarget(b, fb::TargetKind::Spath, 0, 0, fb::CameraRole::None, 0,
+                                                     nullptr, nullptr, nullptr, false, sv));
+    const auto tv = b.CreateVector(ts);
+    fb::DocumentBuilder db(b);
+    db.add_targets(tv);
+    finish(b, db);
+    return test_support::sealed(b);
+}
+
+std::vector<std::uint8_t> animations(std::uint32_t n) {
+    Builder b;
+    const Offsets<fb::Animation> as(n, fb::AnimationBuilder(b).Finish());
+    const auto av = b.CreateVector(as);
+    fb::DocumentBuilder db(b);
+    db.add_animations(av);
+    finish(b, db);
+    return test_support::sealed(b);
+}
+
+// `sensors` sensors, or one sensor of `conditions` conditions and `actions` actions.
+std::vector<std::uint8_t> sensors(std::uint32_t sensors, std::uint32_t conditions, std::uint32_t actions) {
+    Builder b;
+    const Offsets<fb::Condition> cs(conditions, fb::CreateCondition(b, fb::Event::OnLClick));
+    const Offsets<fb::Action> xs(actions, fb::CreateAction(b, fb::ActionType::Activate));
+    const auto cv = b.CreateVector(cs);
+    const auto xv = b.CreateVector(xs);
+    const Offsets<fb::Sensor> ss(sensors, fb::CreateSensor(b, true, 0, cv, xv));
+    const auto sv = b.CreateVector(ss);
+    fb::DocumentBuilder db(b);
+    db.add_sensors(sv);
+    finish(b, db);
+    return test_support::sealed(b);
+}
+
+void check_c1(const std::vector<std::uint8_t>& bytes, const std::string& counted) {
+    CHECK(refusal(bytes) == "invariant: C1: the program has " + counted + ", more than the 1048576 a player holds");
+}
+
+}  // namespace
+
+TEST_CASE("count limits: rt::max_count is 2^20") {
+    CHECK(kMax == 1048576);
+}
+
+TEST_CASE("count limits: animations that share their interpolators count every channel (C1)") {
+    CHECK(refusal(channels(1024, 1024)) == "opens");
+    check_c1(channels(1025, 1024), "1049600 channels (interpolators of animations and instances)");
+    // 65537 x 65536 channels wrap a 32-bit sum to 65536: refused in 64 bits, before any pass walks them.
+    check_c1(channels(65537, 65536), "4295032832 channels (interpolators of animations and instances)");
+}
+
+TEST_CASE("count limits: a player of the most channels a program may have") {
+    const std::vector<std::uint8_t> bytes = channels(1024, 1024);
+    rt::Error e;
+    const auto program = rt::Program::open(bytes.data(), bytes.size(), &e);
+    REQUIRE(program);
+    auto player = rt::Player::create(*program);
+    REQUIRE(player);
+    player->advance_ticks(5);
+    for (const std::uint32_t a : {0U, 1023U}) {
+        CHECK(player->animation(a).running);
+        CHECK(player->animation(a).position == doctest::Approx(5));
+    }
+}
+
+TEST_CASE("count limits: targets and sub-targets (C1)") {
+    CHECK(refusal(targets(kMax, 0)) == "opens");
+    check_c1(targets(kMax + 1, 0), "1048577 targets");
+    CHECK(refusal(targets(1, kMax)) == "opens");
+    check_c1(targets(1, kMax + 1), "1048577 sub-targets");
+}
+
+TEST_CASE("count limits: animations (C1)") {
+    CHECK(refusal(animations(kMax)) == "opens");
+    check_c1(animations(kMax + 1), "1048577 animations");
+}
+
+TEST_CASE("count limits: sensors, conditions and actions (C1)") {
+    CHECK(refusal(sensors(kMax, 0, 0)) == "opens");
+    check_c1(sensors(kMax + 1, 0, 0), "1048577 sensors");
+    CHECK(refusal(sensors(1, kMax, kMax)) == "opens");
+    check_c1(sensors(1, kMax + 1, 1), "1048577 conditions");
+    check_c1(sensors(1, 1, kMax + 1), "1048577 actions");
+}
