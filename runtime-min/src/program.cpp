@@ -184,8 +184,23 @@ private:
             conditions += len(d_.sensors()->Get(u(i))->conditions());
             actions += len(d_.sensors()->Get(u(i))->actions());
         }
-        return !above(sub_targets, "sub-targets") && !above(channels, "channels (interpolators of animations and instances)") &&
-               !above(conditions, "conditions") && !above(actions, "actions");
+        if (above(sub_targets, "sub-targets") || above(channels, "channels (interpolators of animations and instances)") ||
+            above(conditions, "conditions") || above(actions, "actions")) {
+            return false;
+        }
+        // A SegSwitch channel sets the visibility of every segment its keys
+        // name, on every frame: its keys are its work. Walked only now that
+        // the channels are known to be few.
+        std::uint64_t switch_keys = 0;
+        for (std::size_t i = 0; i < len(d_.animations()); ++i) {
+            const fb::Animation* a = d_.animations()->Get(u(i));
+            if (std::uint64_t{a->first_interpolator()} + a->interpolator_count() > len(d_.interpolators())) continue;  // A2
+            for (std::uint32_t k = 0; k < a->interpolator_count(); ++k) {
+                const fb::Interpolator* ip = d_.interpolators()->Get(a->first_interpolator() + k);
+                if (ip->kind() == fb::InterpolatorKind::SegSwitch) switch_keys += ip->key_count();
+            }
+        }
+        return !above(switch_keys, "segment-switch keys (of SegSwitch channels)");
     }
 
     bool targets() {

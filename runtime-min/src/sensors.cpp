@@ -68,31 +68,42 @@ std::string_view spath(const fb::Target* t) {
 }
 
 // A pointer event on a target counts for a condition on that target and on
-// any target whose SPATH is a path prefix of it ("or of any segment below it").
-Rows covering_targets(const fb::Document& d) {
+// any target whose SPATH is a path prefix of it ("or of any segment below
+// it"): one that ends where the hit target's SPATH has a '/'. Both are
+// answered per event from the SPATHs (sorted once), never from stored
+// (target, covering target) pairs: targets may share one SPATH (a compiled
+// file has one per camera role, a hostile one any number), and the pairs of
+// n such targets and their n children would be n squared.
+std::vector<std::pair<std::string_view, std::uint32_t>> sorted_spaths(const fb::Document& d) {
     const std::uint32_t nt = d.targets() == nullptr ? 0 : d.targets()->size();
     std::vector<std::pair<std::string_view, std::uint32_t>> paths;
     for (std::uint32_t t = 0; t < nt; ++t) {
         if (const std::string_view p = spath(d.targets()->Get(t)); !p.empty()) paths.emplace_back(p, t);
     }
     std::sort(paths.begin(), paths.end());
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-    for (std::uint32_t h = 0; h < nt; ++h) {
-        pairs.emplace_back(h, h);
-        const std::string_view p = spath(d.targets()->Get(h));
-        for (std::size_t cut = p.find('/'); cut != std::string_view::npos; cut = p.find('/', cut + 1)) {
-            const std::string_view prefix = p.substr(0, cut);
-            auto it = std::lower_bound(paths.begin(), paths.end(), std::pair{prefix, std::uint32_t{0}});
-            for (; it != paths.end() && it->first == prefix; ++it) pairs.emplace_back(h, it->second);
-        }
+    return paths;
+}
+
+// Calls f(w) for the hit target and each target w that covers it.
+template <class F>
+void for_each_covering(const Player::State& s, std::uint32_t hit, F f) {
+    f(hit);
+    const auto& paths = s.index.spaths;
+    const std::string_view p = spath(s.doc->targets()->Get(hit));
+    for (std::size_t cut = p.find('/'); cut != std::string_view::npos; cut = p.find('/', cut + 1)) {
+        const std::string_view prefix = p.substr(0, cut);
+        auto it = std::lower_bound(paths.begin(), paths.end(), std::pair{prefix, std::uint32_t{0}});
+        for (; it != paths.end() && it->first == prefix; ++it) f(it->second);
     }
-    return rows(std::move(pairs), nt);
 }
 
 // Whether a pointer event on `hit` counts for a condition on `want`.
 bool covers(const Player::State& s, std::int32_t want, std::int32_t hit) {
-    const auto row = s.index.covering.row(static_cast<std::size_t>(hit));
-    return std::binary_search(row.begin(), row.end(), static_cast<std::uint32_t>(want));
+    if (want == hit) return true;
+    if (want < 0 || hit < 0) return false;
+    const std::string_view w = spath(s.doc->targets()->Get(static_cast<uoffset_t>(want)));
+    const std::string_view h = spath(s.doc->targets()->Get(static_cast<uoffset_t>(hit)));
+    return !w.empty() && h.size() > w.size() && h.starts_with(w) && h[w.size()] == '/';
 }
 
 bool level(const Player::State& s, const fb::Condition* c) {
@@ -271,7 +282,7 @@ void sensors_create(Player::State& s) {
     x.activated = rows(std::move(activated), ns);
     std::sort(x.action.begin(), x.action.end());
     x.action.erase(std::unique(x.action.begin(), x.action.end()), x.action.end());
-    x.covering = covering_targets(d);
+    x.spaths = sorted_spaths(d);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> on_target;
     for (std::uint32_t i = 0; i < na; ++i) {
         const std::int32_t t = d.animations()->Get(i)->target();
@@ -346,7 +357,8 @@ void fire_event(Player::State& s, fb::Event event, fb::RefKind kind, std::int32_
         case fb::Event::OnMouseEnter:
         case fb::Event::OnMouseLeave:
             if (kind != fb::RefKind::Target) break;
-            for (const std::uint32_t w : s.index.covering.row(t)) gather(s.index.pointer[static_cast<int>(event)].row(w));
+            for_each_covering(s, static_cast<std::uint32_t>(t),
+                              [&](std::uint32_t w) { gather(s.index.pointer[static_cast<int>(event)].row(w)); });
             break;
         case fb::Event::OnAnimFinished:
             if (kind == fb::RefKind::Animation) gather(s.index.finished.row(t));

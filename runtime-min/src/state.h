@@ -104,7 +104,7 @@ struct SensorIndex {
     Rows pointer[3];       // OnLClick, OnMouseEnter, OnMouseLeave: by condition target
     Rows finished;         // OnAnimFinished: by animation
     Rows activated;        // OnSensorActivated: by sensor
-    Rows covering;         // by target: itself and the targets whose SPATH is a path prefix of it
+    std::vector<std::pair<std::string_view, std::uint32_t>> spaths;  // (SPATH, target), sorted (sensors.cpp covers)
     Rows animations;       // by target: the animations on it (IdleOnly)
     std::vector<std::pair<std::string_view, std::uint32_t>> action;  // OnSensorAction: (Value, sensor), sorted
     std::vector<std::uint32_t> level_only;  // sensors whose conditions are all level conditions

@@ -40,6 +40,24 @@ void finish(Builder& b, fb::DocumentBuilder& db) {
     b.Finish(db.Finish(), fb::DocumentIdentifier());
 }
 
+// A document of these timelines, interpolators, animations and strings, sealed.
+std::vector<std::uint8_t> played(Builder& b, const Offsets<fb::Timeline>& timelines,
+                                 const Offsets<fb::Interpolator>& interpolators,
+                                 const Offsets<fb::Animation>& animations,
+                                 const Offsets<flatbuffers::String>& strings = {}) {
+    const auto tlv = b.CreateVector(timelines);
+    const auto ipv = b.CreateVector(interpolators);
+    const auto av = b.CreateVector(animations);
+    const auto sv = b.CreateVector(strings);
+    fb::DocumentBuilder db(b);
+    db.add_strings(sv);
+    db.add_timelines(tlv);
+    db.add_interpolators(ipv);
+    db.add_animations(av);
+    finish(b, db);
+    return test_support::sealed(b);
+}
+
 // `animations` animations (one shared table) that each play the same
 // `interpolators` interpolators (one shared table) of timeline 0.
 std::vector<std::uint8_t> channels(std::uint32_t animations, std::uint32_t interpolators) {
@@ -57,16 +75,7 @@ std::vector<std::uint8_t> channels(std::uint32_t animations, std::uint32_t inter
     ab.add_timeline(0);
     ab.add_first_interpolator(0);
     ab.add_interpolator_count(interpolators);
-    const Offsets<fb::Animation> as(animations, ab.Finish());
-    const auto tlv = b.CreateVector(timelines);
-    const auto ipv = b.CreateVector(ips);
-    const auto av = b.CreateVector(as);
-    fb::DocumentBuilder db(b);
-    db.add_timelines(tlv);
-    db.add_interpolators(ipv);
-    db.add_animations(av);
-    finish(b, db);
-    return test_support::sealed(b);
+    return played(b, timelines, ips, Offsets<fb::Animation>(animations, ab.Finish()));
 }
 
 // `n` targets (one shared table), with `subs` sub-targets (one shared table) in one vector.
@@ -103,6 +112,46 @@ std::vector<std::uint8_t> sensors(std::uint32_t sensors, std::uint32_t condition
     const Offsets<fb::Sensor> ss(sensors, fb::CreateSensor(b, true, 0, cv, xv));
     const auto sv = b.CreateVector(ss);
     fb::DocumentBuilder db(b);
+    db.add_sensors(sv);
+    finish(b, db);
+    return test_support::sealed(b);
+}
+
+// `animations` animations (one shared table) that each play the same
+// SegSwitch interpolator of `keys` keys, each naming segment "MODEL/s".
+std::vector<std::uint8_t> segment_switches(std::uint32_t animations, std::uint32_t keys) {
+    Builder b;
+    std::vector<std::uint32_t> ticks(keys);
+    for (std::uint32_t i = 0; i < keys; ++i) ticks[i] = i;
+    const Offsets<fb::Timeline> timelines{fb::CreateTimelineDirect(b, &ticks)};
+    const std::vector<std::uint32_t> strings(keys, 0);
+    const Offsets<flatbuffers::String> texts{b.CreateString("MODEL/s")};
+    const auto sv = b.CreateVector(strings);
+    const Offsets<fb::Interpolator> ips{fb::CreateInterpolator(b, fb::InterpolatorKind::SegSwitch, 0, keys, 1, 0, sv)};
+    fb::AnimationBuilder ab(b);
+    ab.add_timeline(0);
+    ab.add_interpolator_count(1);
+    return played(b, timelines, ips, Offsets<fb::Animation>(animations, ab.Finish()), texts);
+}
+
+// `n` targets of SPATH "MODEL/a", then `n` of "MODEL/a/b" (two shared
+// tables), and a sensor whose OnLClick condition is on target 0 and whose
+// action is "$hit".
+std::vector<std::uint8_t> shared_paths(std::uint32_t n) {
+    Builder b;
+    const auto parent = fb::CreateTarget(b, fb::TargetKind::Spath, b.CreateString("MODEL/a"));
+    const auto child = fb::CreateTarget(b, fb::TargetKind::Spath, b.CreateString("MODEL/a/b"));
+    Offsets<fb::Target> ts(n, parent);
+    ts.resize(2 * std::size_t{n}, child);
+    const Offsets<fb::Condition> cs{fb::CreateCondition(b, fb::Event::OnLClick, fb::RefKind::Target, 0)};
+    const Offsets<fb::Action> xs{fb::CreateAction(b, fb::ActionType::User, b.CreateString("$hit"))};
+    const auto cv = b.CreateVector(cs);
+    const auto xv = b.CreateVector(xs);
+    const Offsets<fb::Sensor> ss{fb::CreateSensor(b, true, 0, cv, xv)};
+    const auto tv = b.CreateVector(ts);
+    const auto sv = b.CreateVector(ss);
+    fb::DocumentBuilder db(b);
+    db.add_targets(tv);
     db.add_sensors(sv);
     finish(b, db);
     return test_support::sealed(b);
@@ -157,4 +206,30 @@ TEST_CASE("count limits: sensors, conditions and actions (C1)") {
     CHECK(refusal(sensors(1, kMax, kMax)) == "opens");
     check_c1(sensors(1, kMax + 1, 1), "1048577 conditions");
     check_c1(sensors(1, 1, kMax + 1), "1048577 actions");
+}
+
+TEST_CASE("count limits: the keys of SegSwitch channels, which each frame walks, are counted (C1)") {
+    CHECK(refusal(segment_switches(1024, 1024)) == "opens");
+    check_c1(segment_switches(1024, 1025), "1049600 segment-switch keys (of SegSwitch channels)");
+}
+
+TEST_CASE("count limits: a player of many targets that share SPATHs, clicked") {
+    // 2^16 targets of one SPATH and 2^16 below it: as (target, covering
+    // target) pairs, 2^32 of them, which Player::create used to build.
+    const std::uint32_t n = 1U << 16;
+    const std::vector<std::uint8_t> bytes = shared_paths(n);
+    rt::Error e;
+    const auto program = rt::Program::open(bytes.data(), bytes.size(), &e);
+    REQUIRE(program);
+    auto player = rt::Player::create(*program);
+    REQUIRE(player);
+    // A target of the same SPATH as the condition's is not covered by it; one below is.
+    player->post(rt::InputEvent::click, 1);
+    CHECK(player->actions().empty());
+    player->post(rt::InputEvent::click, 2 * n - 1);
+    REQUIRE(player->actions().size() == 1);
+    CHECK(std::string(player->actions()[0].type_name) == "$hit");
+    player->clear_actions();
+    player->post(rt::InputEvent::click, 0);
+    CHECK(player->actions().size() == 1);
 }

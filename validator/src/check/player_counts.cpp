@@ -7,6 +7,9 @@
 // - channels: every animation's interpolators, an instance counting its
 //   source's (it plays them on its own target), an unresolved instance none
 //   (it is an INSTANCE_UNRESOLVED error already);
+// - segment-switch keys: the keys of those channels that are
+//   SegSwitchInterpolators (each frame, such a channel sets the visibility
+//   of every segment its keys name);
 // - targets: every TargetObject, plus every SPATH:, TID: or HKEY: descriptor
 //   an Animation (after inheritance), a Condition or an Action names, each
 //   distinct text once. The compiler merges descriptors by their meaning
@@ -84,15 +87,19 @@ std::vector<std::string> CountExcess::args() const {
 
 std::vector<CountExcess> player_count_excesses(const model::Document& doc, const Resolved& resolved) {
     const model::Animdef& root = doc.animdef;
-    Counter animations{"animations"}, channels{"channels"}, sub_targets{"sub-targets"}, sensors{"sensors"},
-        conditions{"conditions"}, actions{"actions"};
+    Counter animations{"animations"}, channels{"channels"}, switch_keys{"segment-switch keys"},
+        sub_targets{"sub-targets"}, sensors{"sensors"}, conditions{"conditions"}, actions{"actions"};
     for (const ResolvedAnimation& a : resolved.animations) {
         animations.add(1, *a.node);
         const ResolvedAnimation* keys = &a;
         if (a.is_instance()) {
             keys = a.instance_of >= 0 ? &resolved.animations[static_cast<std::size_t>(a.instance_of)] : nullptr;
         }
-        if (keys != nullptr) channels.add(keys->node->interpolators.size(), *a.node);
+        if (keys == nullptr) continue;
+        channels.add(keys->node->interpolators.size(), *a.node);
+        for (const model::Interpolator& ip : keys->node->interpolators) {
+            if (ip.kind == model::InterpKind::seg_switch) switch_keys.add(ip.keys.size(), *a.node);
+        }
     }
     for (const model::TargetObject& t : root.target_objects) {
         for (const model::SubTarget& s : t.sub_targets) sub_targets.add(1, s);
@@ -105,6 +112,7 @@ std::vector<CountExcess> player_count_excesses(const model::Document& doc, const
     std::vector<CountExcess> out;
     animations.excess_to(out);
     channels.excess_to(out);
+    switch_keys.excess_to(out);
     count_targets(doc, resolved, out);
     sub_targets.excess_to(out);
     sensors.excess_to(out);

@@ -58,9 +58,11 @@ inline constexpr float max_tcb = 10.0F;
 
 /// The most targets, sub-targets (of all targets), animations, channels
 /// (the interpolators of every animation, an instance counting its
-/// source's), sensors, conditions and actions (of all sensors) a program may
-/// have, each (2^20). A Player's state, sized once in Player::create, and
-/// one frame's work grow with them; the FlatBuffers verifier bounds only the
+/// source's), segment-switch keys (the keys of every SegSwitch channel: each
+/// frame sets the visibility of every segment they name), sensors,
+/// conditions and actions (of all sensors) a program may have, each (2^20).
+/// A Player's state, sized once in Player::create, and one frame's work grow
+/// with them; the FlatBuffers verifier bounds only the
 /// vectors' sizes (and by the file's size), not these sums. Program::open
 /// refuses a file above any of them (invariant C1). hsfanim/check/limits.h's
 /// kMaxPlayerCount is the same (a static_assert in

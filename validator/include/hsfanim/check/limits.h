@@ -41,8 +41,8 @@ inline constexpr std::int64_t kMaxLoop = kMaxTime;
     return std::to_string(above);
 }
 
-/// The most animations, channels, targets, sub-targets, sensors, conditions
-/// and actions a document may have, each (2^20): what one runtime-min Player
+/// The most animations, channels, segment-switch keys, targets, sub-targets,
+/// sensors, conditions and actions a document may have, each (2^20): what one runtime-min Player
 /// holds (rt::max_count, which a static_assert in
 /// compiler/src/lower/refusal.cpp keeps equal). Above: LIMIT_COUNT.
 inline constexpr std::int64_t kMaxPlayerCount = std::int64_t{1} << 20;

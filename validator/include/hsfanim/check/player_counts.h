@@ -28,8 +28,8 @@ struct CountExcess {
 };
 
 /// Every count of `doc` above the limit, in a fixed order (animations,
-/// channels, targets, sub-targets, sensors, conditions, actions); empty for
-/// every document a player holds.
+/// channels, segment-switch keys, targets, sub-targets, sensors, conditions,
+/// actions); empty for every document a player holds.
 [[nodiscard]] std::vector<CountExcess> player_count_excesses(const model::Document& doc, const Resolved& resolved);
 
 }  // namespace hsfanim::check
