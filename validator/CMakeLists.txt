@@ -5,10 +5,11 @@ add_library(hsfanim_diag STATIC
   src/diag/sink.cpp
   src/diag/render_text.cpp
   src/diag/render_json.cpp
-  src/diag/render_sarif.cpp)
+  src/diag/render_sarif.cpp
+  src/diag/json_writer.cpp)
 add_library(hsfanim::diag ALIAS hsfanim_diag)
 target_include_directories(hsfanim_diag PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(hsfanim_diag PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(hsfanim_diag PRIVATE fmt::fmt)
 hsfanim_warnings(hsfanim_diag)
 
 # hsfanim::model — XML bytes to the document model (libxml2 private).

@@ -1,79 +1,80 @@
-#include <nlohmann/json.hpp>
-
 #include <string>
 
 #include "hsfanim/diag/render.h"
 
-#include "json_text.h"
+#include "json_writer.h"
 
 namespace hsfanim::diag {
 namespace {
 
-// ordered_json keeps keys in insertion order, so the report's layout is
-// stable and matches the order documented in validator/report.schema.json.
-using Json = nlohmann::ordered_json;
-
-// Sets "line", "column" and, when asked, "offset" of `where`; each is null
+// Writes "line", "column" and, when asked, "offset" of `where`; each is null
 // when unknown so that every object has the same keys.
-void put_position(Json& obj, const Location& where, bool with_offset) {
-    Json line = nullptr;
-    Json column = nullptr;
-    Json offset = nullptr;
+void put_position(JsonWriter& w, const Location& where, bool with_offset) {
     if (where.source && where.known) {
         const LineCol lc = where.source->line_col(where.offset);
-        line = lc.line;
-        if (where.has_column) column = lc.col;
-        offset = where.offset;
+        w.key("line").value(lc.line);
+        if (where.has_column) {
+            w.key("column").value(lc.col);
+        } else {
+            w.key("column").null();
+        }
+        if (with_offset) w.key("offset").value(std::uint64_t{where.offset});
+    } else {
+        w.key("line").null();
+        w.key("column").null();
+        if (with_offset) w.key("offset").null();
     }
-    obj["line"] = std::move(line);
-    obj["column"] = std::move(column);
-    if (with_offset) obj["offset"] = std::move(offset);
 }
 
-Json diagnostic_json(const Diagnostic& d) {
-    Json obj = Json::object();
-    obj["code"] = d.id();
-    obj["severity"] = to_string(d.severity);
-    obj["phase"] = to_string(info(d.code).phase);
-    obj["message"] = d.message;
-    put_position(obj, d.location, true);
-    obj["path"] = d.path.empty() ? Json(nullptr) : Json(d.path);
-    obj["repeats"] = d.repeats;
-    Json notes = Json::array();
-    for (const Note& n : d.notes) {
-        Json note = Json::object();
-        note["message"] = n.message;
-        put_position(note, n.location, false);
-        notes.push_back(std::move(note));
+void put_diagnostic(JsonWriter& w, const Diagnostic& d) {
+    w.begin_object();
+    w.key("code").value(d.id());
+    w.key("severity").value(to_string(d.severity));
+    w.key("phase").value(to_string(info(d.code).phase));
+    w.key("message").value(d.message);
+    put_position(w, d.location, true);
+    if (d.path.empty()) {
+        w.key("path").null();
+    } else {
+        w.key("path").value(d.path);
     }
-    obj["notes"] = std::move(notes);
-    return obj;
+    w.key("repeats").value(d.repeats);
+    w.key("notes").begin_array();
+    for (const Note& n : d.notes) {
+        w.begin_object();
+        w.key("message").value(n.message);
+        put_position(w, n.location, false);
+        w.end_object();
+    }
+    w.end_array();
+    w.end_object();
 }
 
 }  // namespace
 
+// The keys come in the order documented in validator/report.schema.json.
+// File names and messages quote the input, which may not be UTF-8: such
+// bytes become U+FFFD (JsonWriter).
 std::string render_json(std::span<const FileReport> files) {
-    Json report = Json::object();
-    report["version"] = 1;
-    Json list = Json::array();
+    JsonWriter w;
+    w.begin_object();
+    w.key("version").value(1);
+    w.key("files").begin_array();
     for (const FileReport& f : files) {
-        Json file = Json::object();
-        file["name"] = f.name;
-        file["errors"] = f.errors;
-        file["warnings"] = f.warnings;
-        file["notes"] = f.notes;
-        file["dropped"] = f.dropped;
-        Json diagnostics = Json::array();
-        for (const Diagnostic& d : f.diagnostics) diagnostics.push_back(diagnostic_json(d));
-        file["diagnostics"] = std::move(diagnostics);
-        list.push_back(std::move(file));
+        w.begin_object();
+        w.key("name").value(f.name);
+        w.key("errors").value(f.errors);
+        w.key("warnings").value(f.warnings);
+        w.key("notes").value(f.notes);
+        w.key("dropped").value(f.dropped);
+        w.key("diagnostics").begin_array();
+        for (const Diagnostic& d : f.diagnostics) put_diagnostic(w, d);
+        w.end_array();
+        w.end_object();
     }
-    report["files"] = std::move(list);
-    // File names and messages quote the input, which may not be UTF-8; the
-    // default handler would throw on such bytes, so they become U+FFFD.
-    std::string out = escape_c1(report.dump(2, ' ', false, Json::error_handler_t::replace));
-    out += '\n';
-    return out;
+    w.end_array();
+    w.end_object();
+    return std::move(w).finish();
 }
 
 }  // namespace hsfanim::diag

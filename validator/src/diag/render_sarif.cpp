@@ -1,5 +1,3 @@
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
 #include <map>
 #include <set>
@@ -8,12 +6,10 @@
 
 #include "hsfanim/diag/render.h"
 
-#include "json_text.h"
+#include "json_writer.h"
 
 namespace hsfanim::diag {
 namespace {
-
-using Json = nlohmann::ordered_json;
 
 constexpr std::string_view kSarifSchema = "https://json.schemastore.org/sarif-2.1.0.json";
 
@@ -52,30 +48,34 @@ std::string to_uri(std::string_view name) {
     return uri;
 }
 
-// A SARIF location for `where`, or null when it names no artifact at all.
-// `fallback` is the input's name, used for diagnostics about a file that
-// could not be read into a SourceFile.
-Json location_json(const Location& where, std::string_view fallback) {
-    const std::string_view name = where.source ? std::string_view(where.source->name()) : fallback;
-    if (name.empty()) return nullptr;
-    Json physical = Json::object();
-    physical["artifactLocation"] = Json{{"uri", to_uri(name)}};
+// Whether `where` names an artifact: the SARIF location is left out when it
+// does not. `fallback` is the input's name, used for diagnostics about a file
+// that could not be read into a SourceFile.
+std::string_view artifact_of(const Location& where, std::string_view fallback) {
+    return where.source ? std::string_view(where.source->name()) : fallback;
+}
+
+// The members of a SARIF physicalLocation for `where`, in an object opened
+// by the caller; `name` is artifact_of(where), not empty.
+void put_physical(JsonWriter& w, const Location& where, std::string_view name) {
+    w.key("physicalLocation").begin_object();
+    w.key("artifactLocation").begin_object();
+    w.key("uri").value(to_uri(name));
+    w.end_object();
     if (where.source && where.known) {
         const LineCol lc = where.source->line_col(where.offset);
-        Json region = Json::object();
-        region["startLine"] = lc.line;
-        if (where.has_column) region["startColumn"] = lc.col;
-        physical["region"] = std::move(region);
+        w.key("region").begin_object();
+        w.key("startLine").value(lc.line);
+        if (where.has_column) w.key("startColumn").value(lc.col);
+        w.end_object();
     }
-    Json loc = Json::object();
-    loc["physicalLocation"] = std::move(physical);
-    return loc;
+    w.end_object();
 }
 
 // The structural path as a logical location, with the XML kinds that the
 // SARIF 2.1.0 schema lists for logicalLocation.kind ("element", "attribute",
 // "text").
-Json logical_location_json(std::string_view path) {
+void put_logical_location(JsonWriter& w, std::string_view path) {
     const std::size_t slash = path.rfind('/');
     const std::string_view last = slash == std::string_view::npos ? path : path.substr(slash + 1);
     std::string_view kind = "element";
@@ -84,46 +84,61 @@ Json logical_location_json(std::string_view path) {
     } else if (last.starts_with("text()")) {
         kind = "text";
     }
-    return Json{{"fullyQualifiedName", path}, {"kind", kind}};
+    w.begin_object();
+    w.key("fullyQualifiedName").value(path);
+    w.key("kind").value(kind);
+    w.end_object();
 }
 
-Json result_json(const Diagnostic& d, std::size_t rule_index, std::string_view file_name) {
-    Json result = Json::object();
-    result["ruleId"] = d.id();
-    result["ruleIndex"] = rule_index;
-    result["level"] = level(d.severity);
-    result["message"] = Json{{"text", d.message}};
-    Json locations = Json::array();
-    Json primary = location_json(d.location, file_name);
-    if (!primary.is_null()) {
+void put_text(JsonWriter& w, std::string_view key, std::string_view text) {
+    w.key(key).begin_object();
+    w.key("text").value(text);
+    w.end_object();
+}
+
+void put_result(JsonWriter& w, const Diagnostic& d, std::size_t rule_index, std::string_view file_name) {
+    w.begin_object();
+    w.key("ruleId").value(d.id());
+    w.key("ruleIndex").value(std::uint64_t{rule_index});
+    w.key("level").value(level(d.severity));
+    put_text(w, "message", d.message);
+    w.key("locations").begin_array();
+    if (const std::string_view name = artifact_of(d.location, file_name); !name.empty()) {
+        w.begin_object();
+        put_physical(w, d.location, name);
         if (!d.path.empty()) {
-            primary["logicalLocations"] = Json::array({logical_location_json(d.path)});
+            w.key("logicalLocations").begin_array();
+            put_logical_location(w, d.path);
+            w.end_array();
         }
-        locations.push_back(std::move(primary));
+        w.end_object();
     }
-    result["locations"] = std::move(locations);
+    w.end_array();
     if (!d.notes.empty()) {
         // relatedLocations must hold distinct items (uniqueItems); an id per
         // note keeps two notes with the same text and place apart.
-        Json related = Json::array();
+        w.key("relatedLocations").begin_array();
         int id = 0;
         for (const Note& n : d.notes) {
-            Json loc = Json::object();
-            loc["id"] = ++id;
-            Json where = location_json(n.location, file_name);
-            if (!where.is_null()) loc["physicalLocation"] = std::move(where["physicalLocation"]);
-            loc["message"] = Json{{"text", n.message}};
-            related.push_back(std::move(loc));
+            w.begin_object();
+            w.key("id").value(++id);
+            if (const std::string_view name = artifact_of(n.location, file_name); !name.empty()) {
+                put_physical(w, n.location, name);
+            }
+            put_text(w, "message", n.message);
+            w.end_object();
         }
-        result["relatedLocations"] = std::move(related);
+        w.end_array();
     }
     if (d.repeats > 1) {
         // occurrenceCount is SARIF's own field for folded identical results;
         // properties.repeats mirrors the JSON report for our own tools.
-        result["occurrenceCount"] = d.repeats;
-        result["properties"] = Json{{"repeats", d.repeats}};
+        w.key("occurrenceCount").value(d.repeats);
+        w.key("properties").begin_object();
+        w.key("repeats").value(d.repeats);
+        w.end_object();
     }
-    return result;
+    w.end_object();
 }
 
 }  // namespace
@@ -135,60 +150,75 @@ std::string render_sarif(std::span<const FileReport> files, std::string_view too
     for (const FileReport& f : files) {
         for (const Diagnostic& d : f.diagnostics) rule_index.emplace(d.code, 0);
     }
-    Json rules = Json::array();
+    JsonWriter w;
+    w.begin_object();
+    w.key("$schema").value(kSarifSchema);
+    w.key("version").value("2.1.0");
+    w.key("runs").begin_array();
+    w.begin_object();
+
+    w.key("tool").begin_object();
+    w.key("driver").begin_object();
+    w.key("name").value("hsfanim");
+    w.key("version").value(tool_version);
+    w.key("rules").begin_array();
+    std::size_t next_index = 0;
     for (auto& [code, index] : rule_index) {
         const CodeInfo& ci = info(code);
-        index = rules.size();
-        Json rule = Json::object();
-        rule["id"] = ci.id;
-        rule["shortDescription"] = Json{{"text", ci.summary}};
-        rule["fullDescription"] = Json{{"text", ci.explanation}};
-        rule["defaultConfiguration"] = Json{{"level", level(ci.severity)}};
-        rule["properties"] = Json{{"phase", to_string(ci.phase)}};
-        rules.push_back(std::move(rule));
+        index = next_index++;
+        w.begin_object();
+        w.key("id").value(ci.id);
+        put_text(w, "shortDescription", ci.summary);
+        put_text(w, "fullDescription", ci.explanation);
+        w.key("defaultConfiguration").begin_object();
+        w.key("level").value(level(ci.severity));
+        w.end_object();
+        w.key("properties").begin_object();
+        w.key("phase").value(to_string(ci.phase));
+        w.end_object();
+        w.end_object();
     }
+    w.end_array();
+    w.end_object();
+    w.end_object();
 
-    Json driver = Json::object();
-    driver["name"] = "hsfanim";
-    driver["version"] = tool_version;
-    driver["rules"] = std::move(rules);
-
-    Json artifacts = Json::array();
-    std::set<std::string> listed;
-    Json results = Json::array();
-    for (const FileReport& f : files) {
-        // run.artifacts must hold distinct items: an input named twice is
-        // listed once, with the counts of its first report.
-        std::string uri = to_uri(f.name);
-        if (!f.name.empty() && listed.insert(uri).second) {
-            Json artifact = Json::object();
-            artifact["location"] = Json{{"uri", std::move(uri)}};
-            artifact["roles"] = Json::array({"analysisTarget"});
-            artifact["properties"] = Json{{"errors", f.errors},
-                                          {"warnings", f.warnings},
-                                          {"notes", f.notes},
-                                          {"dropped", f.dropped}};
-            artifacts.push_back(std::move(artifact));
-        }
-        for (const Diagnostic& d : f.diagnostics) {
-            results.push_back(result_json(d, rule_index.at(d.code), f.name));
-        }
-    }
-
-    Json run = Json::object();
-    run["tool"] = Json{{"driver", std::move(driver)}};
     // Our columns count code points; SARIF's default unit is UTF-16 code units.
-    run["columnKind"] = "unicodeCodePoints";
-    run["artifacts"] = std::move(artifacts);
-    run["results"] = std::move(results);
+    w.key("columnKind").value("unicodeCodePoints");
 
-    Json log = Json::object();
-    log["$schema"] = kSarifSchema;
-    log["version"] = "2.1.0";
-    log["runs"] = Json::array({std::move(run)});
-    std::string out = escape_c1(log.dump(2, ' ', false, Json::error_handler_t::replace));
-    out += '\n';
-    return out;
+    // run.artifacts must hold distinct items: an input named twice is listed
+    // once, with the counts of its first report.
+    w.key("artifacts").begin_array();
+    std::set<std::string> listed;
+    for (const FileReport& f : files) {
+        std::string uri = to_uri(f.name);
+        if (f.name.empty() || !listed.insert(uri).second) continue;
+        w.begin_object();
+        w.key("location").begin_object();
+        w.key("uri").value(uri);
+        w.end_object();
+        w.key("roles").begin_array();
+        w.value("analysisTarget");
+        w.end_array();
+        w.key("properties").begin_object();
+        w.key("errors").value(f.errors);
+        w.key("warnings").value(f.warnings);
+        w.key("notes").value(f.notes);
+        w.key("dropped").value(f.dropped);
+        w.end_object();
+        w.end_object();
+    }
+    w.end_array();
+
+    w.key("results").begin_array();
+    for (const FileReport& f : files) {
+        for (const Diagnostic& d : f.diagnostics) put_result(w, d, rule_index.at(d.code), f.name);
+    }
+    w.end_array();
+
+    w.end_object();
+    w.end_array();
+    w.end_object();
+    return std::move(w).finish();
 }
 
 }  // namespace hsfanim::diag
