@@ -72,7 +72,7 @@ endfunction()
 
 set(xml_seeds ${PROJECT_SOURCE_DIR}/corpus/valid ${PROJECT_SOURCE_DIR}/corpus/invalid)
 
-hsfanim_fuzz_target(fuzz_lint LIBS hsfanim::check nlohmann_json::nlohmann_json SEEDS ${xml_seeds})
+hsfanim_fuzz_target(fuzz_lint LIBS hsfanim::check SEEDS ${xml_seeds})
 hsfanim_fuzz_target(fuzz_item_parser LIBS hsfanim::model SEEDS ${xml_seeds})
 hsfanim_fuzz_target(fuzz_compile LIBS hsfanim::lower hsfanim::rt SEEDS ${xml_seeds})
 # The frozen binaries are its seeds; corpus/regress/fuzz_runtime/ holds past crashers.

@@ -1,14 +1,16 @@
 // Fuzz target: bytes -> model::load (precheck, libxml2 SAX + XSD, model) ->
 // check::check -> the text, JSON and SARIF renderers. What lint does to a
-// file, minus the file system.
+// file, minus the file system. The JSON and SARIF reports must be JSON
+// (json_wellformed.h: the whole grammar, UTF-8 included, the verdicts of
+// nlohmann::json::accept at a fraction of its cost).
 #include <cstddef>
 #include <cstdint>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <string_view>
 
 #include "fuzz_support.h"
+#include "json_wellformed.h"
 #include "hsfanim/check/check.h"
 #include "hsfanim/diag/render.h"
 #include "hsfanim/model/load.h"
@@ -112,9 +114,9 @@ void render_all(const hsfanim::diag::DiagnosticSink& sink) {
     hsfanim::diag::FileReport report{"fuzz.xml",    sink.diagnostics(), sink.dropped(),
                                      sink.errors(), sink.warnings(),    sink.notes()};
     const std::string json = hsfanim::diag::render_json({&report, 1});
-    HSFANIM_FUZZ_CHECK(nlohmann::json::accept(json));
+    HSFANIM_FUZZ_CHECK(hsfanim::fuzz::json_wellformed(json));
     const std::string sarif = hsfanim::diag::render_sarif({&report, 1}, "0.0.0-fuzz");
-    HSFANIM_FUZZ_CHECK(nlohmann::json::accept(sarif));
+    HSFANIM_FUZZ_CHECK(hsfanim::fuzz::json_wellformed(sarif));
 }
 
 }  // namespace
