@@ -5,7 +5,9 @@
 // written as XML (roundtrip_xml.h), linted and compiled in memory through
 // the public APIs (model::load, check::check, lower::lower, exact or
 // quantized as the first byte says), opened in runtime-min and played
-// (Player::advance_ticks forward, then Player::seek backwards). Invariants,
+// (Player::advance_ticks forward through every sample, then Player::seek
+// backwards to the end and to one fuzzer-chosen sample of each animation,
+// all animations compared at each seek). Invariants,
 // each a trap:
 //   - the document lints without errors and lowers (it is valid by construction);
 //   - the binary opens, and every target the model names is in it;
@@ -23,6 +25,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
@@ -196,8 +199,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     samples.erase(std::unique(samples.begin(), samples.end()), samples.end());
 
     // Forward playback from tick 0 through every sample (what a viewer does,
-    // O(1) per channel and step), then the same ticks again by seek, from the
-    // last back to the first (restart and replay, O(log keys)).
+    // O(1) per channel and step), then seeks (restart and replay, O(log keys)).
     auto player = rt::Player::create(*program);
     HSFANIM_FUZZ_CHECK(player.has_value());
     const auto check_one = [&](const Sampled& s, double tick) {
@@ -229,12 +231,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         check_at(k, end);
         k = end;
     }
-    for (std::size_t end = samples.size(); end > 0;) {
-        std::size_t first = end - 1;
-        while (first > 0 && samples[first - 1].tick == samples[end - 1].tick) --first;
-        player->seek(samples[first].tick);
-        check_at(first, end);
-        end = first;
+    // Then seeks backwards: to the end, and to one fuzzer-chosen sample of
+    // each animation, from the latest of those ticks to the earliest, every
+    // animation compared at each (one seek restarts and replays all of them,
+    // so comparing them all costs little more than comparing one; seeking to
+    // every sample cost as much as the rest of the input together).
+    std::vector<double> seeks = {samples.back().tick};
+    for (std::size_t i = 0; i < animations.size(); ++i) {
+        std::vector<double> own;
+        for (const Sample& s : samples)
+            if (s.animation == i) own.push_back(s.tick);
+        if (!own.empty()) seeks.push_back(own[data[choice++ % size] % own.size()]);
+    }
+    std::sort(seeks.begin(), seeks.end(), std::greater<>());
+    seeks.erase(std::unique(seeks.begin(), seeks.end()), seeks.end());
+    for (const double tick : seeks) {
+        player->seek(tick);
+        for (const Sampled& s : animations) check_one(s, tick);
     }
     return 0;
 }
