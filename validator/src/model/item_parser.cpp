@@ -252,6 +252,17 @@ void decode(std::string_view raw, Offset base, std::string& out, PosMap& map) {
     bool in_run = false;
     std::size_t i = 0;
     const auto src = [&](std::size_t k) { return base + static_cast<Offset>(k); };
+    // The next '&' and '<' after the byte at i, found by memchr and kept
+    // while they are ahead of i; `cached` may fall behind after a jump.
+    std::size_t next_amp = 0, next_lt = 0;
+    const auto next_of = [&](std::size_t& cached, char wanted) {
+        if (cached <= i) {
+            const void* hit = std::memchr(raw.data() + i + 1, wanted, raw.size() - i - 1);
+            cached = hit == nullptr ? raw.size()
+                                    : static_cast<std::size_t>(static_cast<const char*>(hit) - raw.data());
+        }
+        return cached;
+    };
     while (i < raw.size()) {
         const char c = raw[i];
         if (c == '&') {
@@ -307,8 +318,11 @@ void decode(std::string_view raw, Offset base, std::string& out, PosMap& map) {
             map.linear(out.size(), src(i));
             in_run = true;
         }
-        out.push_back(c);
-        ++i;
+        // Plain text up to the next '&' or '<' is copied at once: byte by
+        // byte, this loop was the most of what a large text cost.
+        const std::size_t stop = std::min(next_of(next_amp, '&'), next_of(next_lt, '<'));
+        out.append(raw.substr(i, stop - i));
+        i = stop;
     }
 }
 
