@@ -166,13 +166,9 @@ private:
     // same thousands of them) and only the sizes of the vectors (size / 4
     // tables, which at 256 MiB is 64 million shared Target tables). Summed in
     // 64 bits: a uint32 sum of channels could wrap.
+    // The segment-switch keys, the last count, are summed in the I4 pass of
+    // animations(), which walks every channel's interpolator already.
     bool counts() {
-        const auto above = [this](std::uint64_t n, const char* what) {
-            if (n <= max_count) return false;
-            fail("C1: the program has %llu %s, more than the %u a player holds", static_cast<unsigned long long>(n),
-                 what, max_count);
-            return true;
-        };
         std::uint64_t sub_targets = 0, channels = 0, conditions = 0, actions = 0;
         if (above(len(d_.targets()), "targets") || above(len(d_.animations()), "animations") ||
             above(len(d_.sensors()), "sensors")) {
@@ -184,23 +180,16 @@ private:
             conditions += len(d_.sensors()->Get(u(i))->conditions());
             actions += len(d_.sensors()->Get(u(i))->actions());
         }
-        if (above(sub_targets, "sub-targets") || above(channels, "channels (interpolators of animations and instances)") ||
-            above(conditions, "conditions") || above(actions, "actions")) {
-            return false;
-        }
-        // A SegSwitch channel sets the visibility of every segment its keys
-        // name, on every frame: its keys are its work. Walked only now that
-        // the channels are known to be few.
-        std::uint64_t switch_keys = 0;
-        for (std::size_t i = 0; i < len(d_.animations()); ++i) {
-            const fb::Animation* a = d_.animations()->Get(u(i));
-            if (std::uint64_t{a->first_interpolator()} + a->interpolator_count() > len(d_.interpolators())) continue;  // A2
-            for (std::uint32_t k = 0; k < a->interpolator_count(); ++k) {
-                const fb::Interpolator* ip = d_.interpolators()->Get(a->first_interpolator() + k);
-                if (ip->kind() == fb::InterpolatorKind::SegSwitch) switch_keys += ip->key_count();
-            }
-        }
-        return !above(switch_keys, "segment-switch keys (of SegSwitch channels)");
+        return !above(sub_targets, "sub-targets") && !above(channels, "channels (interpolators of animations and instances)") &&
+               !above(conditions, "conditions") && !above(actions, "actions");
+    }
+
+    // C1: whether `n` is above max_count (then failed, naming `what`).
+    bool above(std::uint64_t n, const char* what) {
+        if (n <= max_count) return false;
+        fail("C1: the program has %llu %s, more than the %u a player holds", static_cast<unsigned long long>(n), what,
+             max_count);
+        return true;
     }
 
     bool targets() {
@@ -465,6 +454,9 @@ private:
 
     bool animations() {
         const std::size_t n = len(d_.animations());
+        // C1's segment-switch keys: a SegSwitch channel sets the visibility of
+        // every segment its keys name, on every frame.
+        std::uint64_t switch_keys = 0;
         for (std::size_t i = 0; i < n; ++i) {
             const fb::Animation* a = d_.animations()->Get(u(i));
             if (std::uint64_t{i} + a->descendant_count() >= n) return fail("A1: animation %zu has a subtree past the end", i);
@@ -499,6 +491,7 @@ private:
                     const bool ok = ip->keys_per_tick() == 1 ? ip->key_count() <= ticks
                                                              : ip->key_count() == ticks * ip->keys_per_tick();
                     if (!ok) return fail("I4: animation %zu has an interpolator whose keys do not fit its timeline", i);
+                    if (ip->kind() == fb::InterpolatorKind::SegSwitch) switch_keys += ip->key_count();
                 }
             }
             if (a->instance_of() >= 0) {
@@ -514,6 +507,7 @@ private:
                 return fail("A3: animation %zu has a negative instance_of", i);
             }
         }
+        if (above(switch_keys, "segment-switch keys (of SegSwitch channels)")) return false;
         // child_count, counted by walking each node's children (A1) without allocating:
         // children of i start at i + 1, each skipping its own subtree.
         for (std::size_t i = 0; i < n; ++i) {
