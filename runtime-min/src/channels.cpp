@@ -327,7 +327,7 @@ void evaluate_channel(Player::State& s, Channel& c, const TimelinePos& tp, doubl
     // The common paths' segment was found when their keys were prefetched (player.cpp).
     KeySegment ks = c.path == Path::general ? segment_at(s, c, tp) : c.at;
     if (at_end) ks = KeySegment{c.key_count - 1, 1, true};
-    TargetState* t = c.target == none ? nullptr : &s.targets[c.target];
+    TargetState* t = c.target == none ? nullptr : &write_target(s, c.target);
     // The common paths: what the switch below does for them, without its lookups.
     if (c.path != Path::general) {
         if (c.path == Path::slerp) {
@@ -409,7 +409,7 @@ void evaluate_channel(Player::State& s, Channel& c, const TimelinePos& tp, doubl
             for (std::uint32_t j = 0; j < m; ++j) {
                 const std::uint32_t str = string_key(c, j, 0, 1);
                 const std::uint32_t tt = s.string_target[str];
-                if (tt != none) s.targets[tt].visible = str == shown;
+                if (tt != none) write_target(s, tt).visible = str == shown;
             }
             break;
         }

@@ -124,46 +124,68 @@ void prefetch_keys(Player::State& s, std::size_t i) {
 
 constexpr std::size_t prefetch_ahead = 8;  // animations
 
+bool same(const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+bool same(const Quat& a, const Quat& b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
+bool same(const MorphState& a, const MorphState& b) { return a.from == b.from && a.to == b.to && a.weight == b.weight; }
+
+// Whether an animation's reported state differs (AnimationState::changed).
+bool differs(const AnimationState& a, const AnimationState& b) {
+    return a.seg_switch != b.seg_switch || std::memcmp(a.instance, b.instance, sizeof a.instance) != 0 ||
+           a.running != b.running || a.finished != b.finished || a.scheduled != b.scheduled;
+}
+
+// Pass 2 for animation i: its reported state and its channels.
+void evaluate_animation(Player::State& s, std::uint32_t i) {
+    Anim& a = s.anims[i];
+    AnimationState& o = s.out[i];
+    const Phase& ph = a.ph;
+    o.scheduled = a.scheduled && !a.finished;
+    o.finished = a.finished;
+    o.tick = a.r;
+    if (!ph.started) {
+        o.running = false;
+        return;
+    }
+    o.position = ph.position;
+    o.running = a.runs && a.r >= first_tick(a);
+    a.evaluate_once = false;
+    if (!a.located) return;
+    for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) {
+        evaluate_channel(s, s.channels[c], a.tp, ph.position, ph.finished && !a.rloop);
+    }
+}
+
+// Every call evaluates once, at its end: out's `changed` is set here, against
+// out before the call (a seek reset it, so its state before is previous_out).
 void evaluate(Player::State& s) {
     locate_all(s);
     for (std::size_t i = 0; i < prefetch_ahead; ++i) prefetch_keys(s, i);
     for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
         prefetch_keys(s, i + prefetch_ahead);
-        Anim& a = s.anims[i];
-        AnimationState& o = s.out[i];
-        const Phase& ph = a.ph;
-        o.scheduled = a.scheduled && !a.finished;
-        o.finished = a.finished;
-        o.tick = a.r;
-        if (!ph.started) {
-            o.running = false;
-            continue;
-        }
-        o.position = ph.position;
-        o.running = a.runs && a.r >= first_tick(a);
-        a.evaluate_once = false;
-        if (!a.located) continue;
-        for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) {
-            evaluate_channel(s, s.channels[c], a.tp, ph.position, ph.finished && !a.rloop);
-        }
+        const AnimationState before = s.rewound ? s.previous_out[i] : s.out[i];
+        evaluate_animation(s, i);
+        s.out[i].changed = differs(s.out[i], before);
     }
-    for (std::size_t t = 0; t < s.targets.size(); ++t) {
+    for (std::size_t k = 0; k < s.written_count; ++k) {
+        const std::uint32_t t = s.written[k];
         TargetState& ts = s.targets[t];
         if (ts.matrix_key) continue;
         ts.matrix = compose(ts.translation, ts.rotation, ts.scale, s.pivots[t]);
     }
 }
 
-bool same(const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
-bool same(const Quat& a, const Quat& b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
-bool same(const MorphState& a, const MorphState& b) { return a.from == b.from && a.to == b.to && a.weight == b.weight; }
-
+// The start of every call: the targets the last call wrote are unchanged
+// until written again (finish reports only what this call wrote).
 void begin(Player::State& s) {
-    std::copy(s.targets.begin(), s.targets.end(), s.previous.begin());
+    for (std::size_t k = 0; k < s.written_count; ++k) s.targets[s.written[k]].changed = 0;
+    s.written_count = 0;
+    if (++s.call == 0) {  // after 2^32 calls: no target is marked written by the new call 1
+        std::fill(s.written_in.begin(), s.written_in.end(), 0U);
+        s.call = 1;
+    }
     std::copy(s.trails.begin(), s.trails.end(), s.previous_trails.begin());
     s.previous_camera = s.camera;
     std::copy(s.colors.begin(), s.colors.end(), s.previous_colors.begin());
-    std::copy(s.out.begin(), s.out.end(), s.previous_out.begin());
 }
 
 void finish(Player::State& s) {
@@ -176,9 +198,9 @@ void finish(Player::State& s) {
     const CameraState& pc = s.previous_camera;
     s.camera.changed = !same(s.camera.position, pc.position) || !same(s.camera.target, pc.target) ||
                        !same(s.camera.up, pc.up) || s.camera.field[0] != pc.field[0] || s.camera.field[1] != pc.field[1];
-    for (std::size_t i = 0; i < s.targets.size(); ++i) {
-        TargetState& t = s.targets[i];
-        const TargetState& p = s.previous[i];
+    for (std::size_t k = 0; k < s.written_count; ++k) {
+        TargetState& t = s.targets[s.written[k]];
+        const TargetState& p = s.previous[s.written[k]];
         std::uint32_t c = 0;
         if (!same(t.translation, p.translation)) c |= changed_translation;
         if (!same(t.rotation, p.rotation)) c |= changed_rotation;
@@ -189,20 +211,15 @@ void finish(Player::State& s) {
         if (t.segment != p.segment) c |= changed_segment;
         if (!same(t.vertex_morph, p.vertex_morph)) c |= changed_vertex_morph;
         if (!same(t.color_morph, p.color_morph)) c |= changed_color_morph;
-        for (std::uint32_t k = t.first_color; k < t.first_color + t.color_count; ++k) {
-            if (s.colors[k].changed) c |= changed_color;
+        for (std::uint32_t i = t.first_color; i < t.first_color + t.color_count; ++i) {
+            if (s.colors[i].changed) c |= changed_color;
         }
-        for (std::uint32_t k = t.first_trail; k < t.first_trail + t.trail_count; ++k) {
-            if (s.trails[k].changed) c |= changed_trail;
+        for (std::uint32_t i = t.first_trail; i < t.first_trail + t.trail_count; ++i) {
+            if (s.trails[i].changed) c |= changed_trail;
         }
         t.changed = c;
     }
-    for (std::size_t i = 0; i < s.out.size(); ++i) {
-        const AnimationState& a = s.out[i];
-        const AnimationState& b = s.previous_out[i];
-        s.out[i].changed = a.seg_switch != b.seg_switch || std::memcmp(a.instance, b.instance, sizeof a.instance) != 0 ||
-                           a.running != b.running || a.finished != b.finished || a.scheduled != b.scheduled;
-    }
+    s.rewound = false;
 }
 
 // Ticks until the next event; inf when none.
@@ -455,6 +472,8 @@ std::optional<Player> Player::create(const Program& program) {
     s->queue.resize(std::max<std::size_t>(64, std::size_t{actions} * 4));
     s->previous = s->targets;
     s->initial = s->targets;
+    s->written.resize(nt);
+    s->written_in.resize(nt);
     s->previous_colors = s->colors;
     s->previous_trails = s->trails;
     s->previous_out = s->out;
@@ -479,6 +498,9 @@ void Player::seek(double tick) {
     if (!std::isfinite(tick) || tick < 0) return;
     State& s = *s_;
     begin(s);
+    for (std::uint32_t t = 0; t < s.targets.size(); ++t) write_target(s, t);
+    std::copy(s.out.begin(), s.out.end(), s.previous_out.begin());
+    s.rewound = true;
     s.now = 0;
     std::copy(s.initial.begin(), s.initial.end(), s.targets.begin());
     s.camera = s.initial_camera;

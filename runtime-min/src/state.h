@@ -129,7 +129,8 @@ struct Player::State {
     std::vector<SubTargetState> sub_targets;
     CameraState camera, initial_camera, previous_camera;
     std::vector<Anim> anims;
-    std::vector<AnimationState> out, previous_out;
+    std::vector<AnimationState> out;
+    std::vector<AnimationState> previous_out;  // out before a seek (player.cpp evaluate)
     std::vector<Channel> channels;
     std::vector<SensorState> sensors;
     SensorIndex index;
@@ -146,7 +147,27 @@ struct Player::State {
     std::vector<std::uint32_t> string_target;  // Document.strings -> the target with that path, or none
     std::vector<Vec3> pivots;                  // each target's pivot (0 0 0 when absent)
     int depth = 0;                             // nesting of sensor evaluations (DOACTION chains)
+    // What the current call wrote, so that begin and finish (player.cpp)
+    // touch those targets only: written[0 .. written_count) are the targets
+    // written since the call began, each once (write_target), with their
+    // state before the call in `previous`. A seek writes every target.
+    std::vector<std::uint32_t> written;     // capacity: every target
+    std::size_t written_count = 0;
+    std::vector<std::uint32_t> written_in;  // per target: the call that wrote it last
+    std::uint32_t call = 0;                 // the current call, counting from 1
+    bool rewound = false;                   // the current call is a seek
 };
+
+/// Target `t` for writing: every write to a TargetState goes through here.
+/// Its first write in a call keeps the state before the call for finish.
+inline TargetState& write_target(Player::State& s, std::uint32_t t) {
+    if (s.written_in[t] != s.call) {
+        s.written_in[t] = s.call;
+        s.previous[t] = s.targets[t];
+        s.written[s.written_count++] = t;
+    }
+    return s.targets[t];
+}
 
 // player.cpp
 void schedule_initial(Player::State& s);
