@@ -222,41 +222,41 @@ KeySegment segment_at(const Player::State& s, const Channel& c, TimelinePos tp) 
 
 // numeric() on the linear paths (no modifiers: linear, no ease), reading
 // keys k and k + 1 once per segment.
-void linear(Channel& c, KeySegment ks, double* out) {
-    const std::uint32_t m = c.key_count;
+void linear(HotChannel& h, const Channel& c, KeySegment ks, double* out) {
+    const std::uint32_t m = h.key_count;
     if (ks.last || m == 1) {
         const Key key = key_value(c, ks.last ? std::min(ks.k, m - 1) : 0);
         for (std::uint32_t i = 0; i < 3; ++i) out[i] = key.v[i];
         return;
     }
-    if (c.segment != ks.k) {
+    if (h.segment != ks.k) {
         // Forward playback moves to the next segment: its first key is the last one's end.
         float f[max_key_floats];
-        if (c.segment != none && c.segment + 1 == ks.k) {
-            std::copy(c.to, c.to + 3, c.from);
+        if (h.segment != none && h.segment + 1 == ks.k) {
+            std::copy(h.to, h.to + 3, h.from);
         } else {
             c.keys.read(ks.k, f);
-            std::copy(f, f + 3, c.from);
+            std::copy(f, f + 3, h.from);
         }
         c.keys.read(ks.k + 1, f);
-        std::copy(f, f + 3, c.to);
-        c.segment = ks.k;
+        std::copy(f, f + 3, h.to);
+        h.segment = ks.k;
     }
-    for (std::uint32_t i = 0; i < 3; ++i) out[i] = c.from[i] + ks.s * (double{c.to[i]} - c.from[i]);
+    for (std::uint32_t i = 0; i < 3; ++i) out[i] = h.from[i] + ks.s * (double{h.to[i]} - h.from[i]);
 }
 
 // quaternion() on the slerp path (no modifiers: slerp, no ease, no spins),
 // preparing each segment's slerp once.
-Quat turn(Channel& c, KeySegment ks) {
-    const std::uint32_t m = c.key_count;
+Quat turn(HotChannel& h, Turn& t, const Channel& c, KeySegment ks) {
+    const std::uint32_t m = h.key_count;
     if (ks.last || m == 1) return key_quat(c, ks.last ? std::min(ks.k, m - 1) : 0);
-    if (c.segment != ks.k) {
-        const Quat from = c.segment != none && c.segment + 1 == ks.k ? c.next : key_quat(c, ks.k);
-        c.next = key_quat(c, ks.k + 1);
-        c.turn = prepare_slerp(from, c.next);
-        c.segment = ks.k;
+    if (h.segment != ks.k) {
+        const Quat from = h.segment != none && h.segment + 1 == ks.k ? t.next : key_quat(c, ks.k);
+        t.next = key_quat(c, ks.k + 1);
+        t.slerp = prepare_slerp(from, t.next);
+        h.segment = ks.k;
     }
-    return slerp(c.turn, ks.s);
+    return slerp(t.slerp, ks.s);
 }
 
 Vec3 v3(const double* d) { return {static_cast<float>(d[0]), static_cast<float>(d[1]), static_cast<float>(d[2])}; }
@@ -323,23 +323,43 @@ Vec3 sample_position(const Player::State& s, const Channel& c, double tick) {
     return v3(p);
 }
 
+KeySegment hot_segment(const HotChannel& h, double x) {
+    if (h.segment != none) {
+        // key_segment snaps y to the nearest integer within 1e-9, then takes
+        // ceil(y) - 1. In segment k, more than 1e-9 past its start, that is
+        // (k, y - k) strictly inside and (k, 1) within 1e-9 of its end (a
+        // frame on a key's tick). Both distances are computed exactly
+        // (Sterbenz), as key_segment computes the one to the nearer integer.
+        const double y = x * h.keys_per_tick;
+        const double k = h.segment;
+        const double d = y - k;
+        if (d > 1e-9) {
+            if ((k + 1) - y > 1e-9) return {h.segment, d, false};
+            if (std::fabs(y - (k + 1)) < 1e-9) return {h.segment, 1, false};
+        }
+    }
+    return key_segment(x, h.key_count, h.keys_per_tick);
+}
+
+void evaluate_hot(Player::State& s, std::uint32_t index, double x, bool at_end) {
+    HotChannel& h = s.hot[index];
+    const Channel& c = s.channels[index];
+    const KeySegment ks = at_end ? KeySegment{h.key_count - 1, 1, true} : hot_segment(h, x);
+    TargetState& t = write_target(s, h.target);
+    if (h.path == Path::slerp) {
+        t.rotation = turn(h, s.turns[h.turn], c, ks);
+    } else {
+        double v[3];
+        linear(h, c, ks, v);
+        (h.path == Path::linear_pos ? t.translation : t.scale) = v3(v);
+    }
+    if (h.camera) camera_apply(s, c, t);
+}
+
 void evaluate_channel(Player::State& s, Channel& c, const TimelinePos& tp, double position, bool at_end) {
-    // The common paths' segment was found when their keys were prefetched (player.cpp).
-    KeySegment ks = c.path == Path::general ? segment_at(s, c, tp) : c.at;
+    KeySegment ks = segment_at(s, c, tp);
     if (at_end) ks = KeySegment{c.key_count - 1, 1, true};
     TargetState* t = c.target == none ? nullptr : &write_target(s, c.target);
-    // The common paths: what the switch below does for them, without its lookups.
-    if (c.path != Path::general) {
-        if (c.path == Path::slerp) {
-            t->rotation = turn(c, ks);
-        } else {
-            double v[3];
-            linear(c, ks, v);
-            (c.path == Path::linear_pos ? t->translation : t->scale) = v3(v);
-        }
-        if (c.camera != fb::CameraRole::None) camera_apply(s, c, *t);
-        return;
-    }
     capture(s, c);
     AnimationState& out = s.out[c.animation];
     const std::uint32_t m = c.ip->key_count();

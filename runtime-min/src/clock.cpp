@@ -15,6 +15,7 @@
 //     rounding of j / keys_per_tick does not move a switch by a segment.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "hsfanim/rt/clock.h"
 #include "hsfanim/rt/maths.h"
@@ -24,7 +25,7 @@ namespace hsfanim::rt {
 TimelinePos locate(const Ticks& ticks, double r, std::uint32_t hint) {
     TimelinePos out;
     const std::size_t n = ticks.size();
-    if (n == 0 || r < ticks[0]) {
+    if (n == 0 || r < ticks.front()) {
         out.before = true;
         return out;
     }
@@ -57,7 +58,7 @@ TimelinePos locate(const Ticks& ticks, double r, std::uint32_t hint) {
     } else {
         i = ticks.lower_bound(1, r);
     }
-    if (r == ticks[0]) i = 1;
+    if (r == ticks.front()) i = 1;
     out.k = static_cast<std::uint32_t>(i - 1);
     out.f = (r - ticks[i - 1]) / (static_cast<double>(ticks[i]) - ticks[i - 1]);
     return out;
@@ -75,6 +76,12 @@ double time_of(const Ticks& ticks, double x) {
     return ticks[k] + f * (static_cast<double>(ticks[k + 1]) - ticks[k]);
 }
 
+// Positions within 1e-9 of a key are taken as the key (y snapped to the
+// nearest integer). The nearest integer and the ceiling come from one
+// truncation instead of libm's round and ceil (calls on baseline x86-64,
+// which the player makes for every channel of a frame); for 0 < y <= key
+// count they are exactly std::round's and std::ceil's, and y <= 0 gives the
+// first segment whether snapped or not.
 KeySegment key_segment(double x, std::uint32_t key_count, std::uint32_t keys_per_tick) {
     KeySegment out;
     if (key_count <= 1) {
@@ -82,17 +89,26 @@ KeySegment key_segment(double x, std::uint32_t key_count, std::uint32_t keys_per
         return out;
     }
     double y = x * keys_per_tick;
-    const double nearest = std::round(y);
+    const double last = key_count - 1;
+    if (!(y > 0)) return out;
+    if (y > last + 1) {  // no snapping brings it back to the last key
+        out.k = key_count - 1;
+        out.last = true;
+        out.s = 1;
+        return out;
+    }
+    const auto floor = static_cast<double>(static_cast<std::int64_t>(y));  // y > 0: trunc is floor
+    const double nearest = y - floor < 0.5 ? floor : floor + 1;            // ties away from zero, as std::round
     if (std::fabs(y - nearest) < 1e-9) y = nearest;
     if (y <= 0) return out;
-    const double last = key_count - 1;
     if (y > last) {
         out.k = key_count - 1;
         out.last = true;
         out.s = 1;
         return out;
     }
-    const double c = std::ceil(y) - 1;
+    const auto below = static_cast<double>(static_cast<std::int64_t>(y));
+    const double c = (below < y ? below + 1 : below) - 1;  // std::ceil(y) - 1
     out.k = static_cast<std::uint32_t>(c);
     out.s = y - c;
     return out;
@@ -122,7 +138,7 @@ Phase phase(double r, const Ticks& ticks, double end, std::uint32_t loop, bool r
     Phase out;
     if (r < 0) return out;
     out.started = true;
-    const double start = ticks.empty() ? 0 : ticks[0];
+    const double start = ticks.empty() ? 0 : ticks.front();
     if (r < start) {  // on the way in: nothing applies yet (locate says `before`)
         out.position = r;
         return out;

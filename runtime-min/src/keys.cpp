@@ -138,13 +138,10 @@ void KeyReader::read(std::uint32_t key, float* out) const {
     out[largest] = static_cast<float>(negative ? -l : l);
 }
 
-void KeyReader::prefetch(std::uint32_t key) const {
-    if (bits_ == 0 && base_ == nullptr) {
-        if (values_ != nullptr) __builtin_prefetch(values_ + std::uint64_t{key} * stride_);
-        return;
-    }
+KeyReader::Records KeyReader::records() const {
+    if (bits_ == 0 && base_ == nullptr) return {reinterpret_cast<const std::uint8_t*>(values_), stride_ * 32};
     const std::uint64_t bits = base_ != nullptr ? record_bits_ : quant_record_bits(quaternion_, stride_, bits_);
-    if (packed_ != nullptr) __builtin_prefetch(packed_ + std::uint64_t{key} * bits / 8);
+    return {packed_, static_cast<std::uint32_t>(bits)};
 }
 
 std::uint32_t key_stride(const Program& program, std::uint32_t interpolator) {

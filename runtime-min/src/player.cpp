@@ -78,9 +78,17 @@ void subtree(Player::State& s, std::uint32_t i, F f) {
     for (std::uint32_t j = i; j < end; ++j) f(s.anims[j], j);
 }
 
+// The timeline interval of animation `a` that locate starts its search at.
+void set_hint(Anim& a, std::uint32_t k) {
+    a.hint = k;
+    const bool span = std::size_t{k} + 1 < a.ticks.size();
+    a.span_lo = span ? a.ticks[k] : 0;
+    a.span_hi = span ? a.ticks[k + 1] : 0;  // an empty span holds no position
+}
+
 void reset_channels(Player::State& s, std::uint32_t anim) {
     Anim& a = s.anims[anim];
-    a.hint = 0;
+    set_hint(a, 0);
     for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) s.channels[c].captured = false;
 }
 
@@ -94,31 +102,38 @@ void locate_all(Player::State& s) {
         a.located = false;
         if (!a.ph.started || !a.has_timeline) continue;
         // The channels share the timeline and the position: one locate for all.
-        a.tp = locate(a.ticks, a.ph.position, a.hint);
-        if (a.tp.before) continue;
-        a.hint = a.tp.k;
+        // Inside the last interval (forward playback, most frames) that is
+        // locate's answer, computed as locate computes it.
+        const double r = a.ph.position;
+        if (r > a.span_lo && r <= a.span_hi) {
+            a.tp = TimelinePos{false, a.hint, (r - a.span_lo) / (a.span_hi - a.span_lo)};
+        } else {
+            a.tp = locate(a.ticks, r, a.hint);
+            if (a.tp.before) continue;
+            set_hint(a, a.tp.k);
+        }
         a.located = true;
     }
 }
 
-// Finds the key segments of animation `i`'s channels on the common paths
-// and asks the cache for the key records they will read on entering a new
-// segment. Pass 2 calls this for every animation, a few ahead of the one it
-// evaluates: in a large program those loads are random and were most of a
-// seek's time; asked for early, they overlap instead of each waiting for
+// Asks the cache for what animation `i`'s channels on the common paths will
+// read on entering a new key segment: the key records and the Channel that
+// reads them. Pass 2 calls this for every animation, a few ahead of the one
+// it evaluates: in a large program those loads are random and were most of
+// a seek's time; asked for early, they overlap instead of each waiting for
 // the one before.
 void prefetch_keys(Player::State& s, std::size_t i) {
     if (i >= s.anims.size() || !s.anims[i].located) return;
     const Anim& a = s.anims[i];
+    const double x = a.tp.x();
     for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) {
-        Channel& ch = s.channels[c];
-        if (ch.path == Path::general) continue;
-        // The common paths' key segment (no timeline modifiers: segment_at is
-        // key_segment), kept for evaluate_channel.
-        const KeySegment ks = ch.at = key_segment(a.tp.x(), ch.key_count, ch.keys_per_tick);
-        if (ks.last || ks.k == ch.segment) continue;
-        ch.keys.prefetch(ks.k);
-        ch.keys.prefetch(ks.k + 1);
+        const HotChannel& h = s.hot[c];
+        if (h.path == Path::general) continue;
+        const KeySegment ks = hot_segment(h, x);
+        if (ks.last || ks.k == h.segment || h.keys.base == nullptr) continue;
+        __builtin_prefetch(&s.channels[c].keys);
+        __builtin_prefetch(h.keys.base + std::uint64_t{ks.k} * h.keys.bits / 8);
+        __builtin_prefetch(h.keys.base + std::uint64_t{ks.k + 1} * h.keys.bits / 8);
     }
 }
 
@@ -150,8 +165,14 @@ void evaluate_animation(Player::State& s, std::uint32_t i) {
     o.running = a.runs && a.r >= first_tick(a);
     a.evaluate_once = false;
     if (!a.located) return;
+    const bool end = ph.finished && !a.rloop;
+    const double x = a.tp.x();
     for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) {
-        evaluate_channel(s, s.channels[c], a.tp, ph.position, ph.finished && !a.rloop);
+        if (s.hot[c].path != Path::general) {
+            evaluate_hot(s, c, x, end);
+        } else {
+            evaluate_channel(s, s.channels[c], a.tp, ph.position, end);
+        }
     }
 }
 
@@ -367,6 +388,8 @@ std::optional<Player> Player::create(const Program& program) {
     std::uint32_t nc = 0;
     for (std::uint32_t i = 0; i < na; ++i) nc += d.animations()->Get(i)->interpolator_count();
     s->channels.resize(nc);
+    s->hot.resize(nc);
+    std::uint32_t turns = 0;
     s->anims.resize(na);
     s->out.resize(na);
     std::uint32_t c = 0;
@@ -404,8 +427,19 @@ std::optional<Player> Player::create(const Program& program) {
             a.length = std::max(a.length, last);
         }
         a.total = compute_total_length(a);
-        for (std::uint32_t k = a.first_channel; k < c; ++k) s->channels[k].path = channel_path(a, s->channels[k]);
+        for (std::uint32_t k = a.first_channel; k < c; ++k) {
+            const Channel& ch = s->channels[k];
+            HotChannel& h = s->hot[k];
+            h.path = channel_path(a, ch);
+            h.camera = ch.camera != fb::CameraRole::None;
+            h.target = ch.target;
+            h.key_count = ch.key_count;
+            h.keys_per_tick = ch.keys_per_tick;
+            h.keys = ch.keys.records();
+            if (h.path == Path::slerp) h.turn = turns++;
+        }
     }
+    s->turns.resize(turns);
     // The channels of each target, in channel order.
     std::vector<std::uint32_t> by_target(nc);
     for (std::uint32_t k = 0; k < nc; ++k) by_target[k] = k;
@@ -508,7 +542,7 @@ void Player::seek(double tick) {
     for (TrailState& t : s.trails) t.first = t.last = 0;
     for (AnimationState& o : s.out) o = AnimationState{};
     for (Channel& c : s.channels) c.captured = false;
-    for (Anim& a : s.anims) a.hint = 0;
+    for (Anim& a : s.anims) set_hint(a, 0);
     s.pending_count = 0;
     s.depth = 0;
     schedule_initial(s);

@@ -53,15 +53,19 @@ Qd expq(const Qd& q) {
 // A slerp is prepared once per pair of quaternions (the flip, the angle and
 // its sine) and evaluated per s; slerpd is the two together, so a prepared
 // segment gives exactly what slerp gives.
-Slerp prepare(const Qd& a, Qd b, bool flip, double lerp_above) {
+struct Prepared {
+    Qd a, b;
+    double omega = 0, sine = 0;
+    bool lerp = true;
+};
+
+Prepared prepare(const Qd& a, Qd b, bool flip, double lerp_above) {
     double c = dotd(a, b);
     if (flip && c < 0) {
         b = scaled(b, -1);
         c = -c;
     }
-    Slerp p;
-    p.a[0] = a.x, p.a[1] = a.y, p.a[2] = a.z, p.a[3] = a.w;
-    p.b[0] = b.x, p.b[1] = b.y, p.b[2] = b.z, p.b[3] = b.w;
+    Prepared p{a, b};
     p.lerp = std::fabs(c) >= lerp_above;
     if (!p.lerp) {
         p.omega = std::acos(std::fmax(-1.0, std::fmin(1.0, c)));
@@ -70,10 +74,9 @@ Slerp prepare(const Qd& a, Qd b, bool flip, double lerp_above) {
     return p;
 }
 
-Qd at(const Slerp& p, double s) {
-    const Qd a{p.a[0], p.a[1], p.a[2], p.a[3]}, b{p.b[0], p.b[1], p.b[2], p.b[3]};
-    if (p.lerp) return normd(add(scaled(a, 1 - s), scaled(b, s)));
-    return add(scaled(a, std::sin((1 - s) * p.omega) / p.sine), scaled(b, std::sin(s * p.omega) / p.sine));
+Qd at(const Prepared& p, double s) {
+    if (p.lerp) return normd(add(scaled(p.a, 1 - s), scaled(p.b, s)));
+    return add(scaled(p.a, std::sin((1 - s) * p.omega) / p.sine), scaled(p.b, std::sin(s * p.omega) / p.sine));
 }
 
 Qd slerpd(const Qd& a, const Qd& b, double s, bool flip, double lerp_above) { return at(prepare(a, b, flip, lerp_above), s); }
@@ -91,8 +94,15 @@ Quat axis_angle(Vec3 axis, double degrees) {
     return f({axis.x * s, axis.y * s, axis.z * s, std::cos(h)});
 }
 
-Slerp prepare_slerp(const Quat& a, const Quat& b) { return prepare(d(a), d(b), true, 0.9995); }
-Quat slerp(const Slerp& segment, double s) { return f(at(segment, s)); }
+// The ends of a public Slerp are floats: the doubles of floats, and their
+// negation, convert back exactly, so storing them as floats changes nothing.
+Slerp prepare_slerp(const Quat& a, const Quat& b) {
+    const Prepared p = prepare(d(a), d(b), true, 0.9995);
+    return {a, f(p.b), p.omega, p.sine, p.lerp};
+}
+Quat slerp(const Slerp& segment, double s) {
+    return f(at(Prepared{d(segment.a), d(segment.b), segment.omega, segment.sine, segment.lerp}, s));
+}
 Quat slerp(const Quat& a, const Quat& b, double s) { return slerp(prepare_slerp(a, b), s); }
 Quat slerp_no_flip(const Quat& a, const Quat& b, double s) { return f(slerpd(d(a), d(b), s, false, 0.95)); }
 

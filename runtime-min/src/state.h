@@ -20,64 +20,85 @@ namespace hsfanim::rt {
 
 /// How a channel plays. The common channels (a linear Pos or Scale, a
 /// slerped QuatRot: no modifiers of their own, none on their timeline, no
-/// follow path) take a path that reads each key segment once (Channel::from,
-/// to) instead of every frame; it computes what the general path does, with
-/// the same arithmetic.
+/// follow path) take a path that reads each key segment once instead of
+/// every frame, and reads nothing of the channel but its HotChannel in a
+/// frame that stays in the segment; it computes what the general path does,
+/// with the same arithmetic.
 enum class Path : std::uint8_t { general, linear_pos, linear_scale, slerp };
 
-struct Channel {
-    // Read every frame (first, so that a linear channel's frame touches one
-    // cache line of it, a slerped one's two or three).
+/// What a frame of a common path reads of a channel (channels.cpp
+/// evaluate_hot): one cache line, so that a frame of thousands of channels
+/// streams through memory instead of missing the cache on each.
+struct alignas(64) HotChannel {
     Path path = Path::general;
+    bool camera = false;  // the target has a camera role: camera_apply after each write
+    std::uint32_t target = none;
+    std::uint32_t key_count = 0;
+    std::uint32_t keys_per_tick = 1;
+    // The key segment read last: keys `segment` and segment + 1, or none
+    // before the first read. Keys never change, so it stays valid across seeks.
+    std::uint32_t segment = none;
+    std::uint32_t turn = none;          // slerp: its Turn in Player::State::turns
+    KeyReader::Records keys;            // where the keys lie (prefetch)
+    float from[3] = {}, to[3] = {};     // linear paths: keys `segment` and segment + 1
+};
+
+/// The slerp path's segment: keys `segment` to `next`, prepared.
+struct Turn {
+    Slerp slerp;
+    Quat next;
+};
+
+/// A channel as the general path plays it, and what the common paths read
+/// once per segment (`keys`).
+struct alignas(64) Channel {
+    KeyReader keys;  // the interpolator's numeric keys (stride 0: string keys); first: its line is prefetched
     fb::CameraRole camera = fb::CameraRole::None;  // the target's camera role (None for CAMERA too)
     bool captured = false;      // key 0 '*': `start` holds the state at the first evaluation
     std::uint32_t animation = 0;
-    std::uint32_t key_count = 0;         // ip->key_count(), ip->keys_per_tick() (hot path: no vtable lookups)
+    std::uint32_t key_count = 0;         // ip->key_count(), ip->keys_per_tick() (no vtable lookups)
     std::uint32_t keys_per_tick = 1;
     std::uint32_t target = none;
-    // The key segment read last (Path other than general): keys `segment` and
-    // segment + 1, or none before the first read. Keys never change, so it
-    // stays valid across seeks.
-    std::uint32_t segment = none;
-    KeySegment at;                   // the segment of this evaluation (pass 1, player.cpp prefetch_keys)
-    float from[3] = {}, to[3] = {};  // linear paths
-    Slerp turn;                      // slerp path: keys `segment` to `next`
-    Quat next;
-    // Read by the general path, and on the others once per segment.
     const fb::Interpolator* ip = nullptr;
-    const fb::Modifier* mods = nullptr;  // ip->modifiers() in place, or null (hot path: no vtable lookups)
-    KeyReader keys;                      // the interpolator's numeric keys (stride 0: string keys)
+    const fb::Modifier* mods = nullptr;  // ip->modifiers() in place, or null (no vtable lookups)
     std::uint32_t slot = none;  // ColorState or TrailState index
     float start[4] = {};
 };
 
+/// An animation's playback state. Ordered by use: the clock (step,
+/// next_event, clock_runs read it for every animation, several times a
+/// call) fills the first cache line, pass 1 (locate_all) the second, pass 2
+/// the third.
 struct Anim {
-    const fb::Animation* a = nullptr;
-    Ticks ticks;
-    const fb::Modifier* tl_mods = nullptr;  // the timeline's entry modifiers in place, or null
-    const fb::Tcb* tl_tcb = nullptr;        // the timeline's entry TCB parameters in place, or null
-    double length = 0;  // the tick of its last key (a cycle runs from ticks[0] to it)
-    std::uint32_t first_channel = 0, channel_count = 0;
+    bool scheduled = false;
+    bool finished = false;
+    bool evaluate_once = false;  // apply the current position on the next evaluation even if not scheduled
+    // Pass 1 of an evaluation (player.cpp locate_all), for pass 2.
+    bool runs = false;     // its clock runs, its delay is over, not finished
+    bool located = false;  // ph started, it has a timeline and tp is not before it
+    bool rloop = false;
+    bool has_timeline = false;
     // Fields of `a` read every frame, copied at create: reading them through
     // the buffer costs a vtable lookup and a cache miss per field.
     std::int32_t parent = -1;
     std::uint32_t loop = 0;
-    bool rloop = false;
-    bool has_timeline = false;
-    double accel = 0, decel = 0;
-    double first = 0;  // ticks[0] (0 without ticks)
-    double total = 0;  // the relative tick at which the last cycle ends (inf: loops forever)
-    std::uint32_t hint = 0;  // the timeline interval of the last evaluation (clock.h locate)
-    // Pass 1 of an evaluation (player.cpp locate_all), for pass 2.
-    bool runs = false;     // its clock runs, its delay is over, not finished
-    bool located = false;  // ph started, it has a timeline and tp is not before it
-    Phase ph;
-    TimelinePos tp;
-    bool scheduled = false;
     double wait = 0;   // ticks before its clock runs
     double r = 0;      // relative tick
-    bool finished = false;
-    bool evaluate_once = false;  // apply the current position on the next evaluation even if not scheduled
+    double total = 0;  // the relative tick at which the last cycle ends (inf: loops forever)
+    double first = 0;  // ticks[0] (0 without ticks)
+    std::uint32_t hint = 0;  // the timeline interval of the last evaluation (clock.h locate)
+    double length = 0;  // the tick of its last key (a cycle runs from ticks[0] to it)
+    // Ticks hint and hint + 1, when there are both: a position in
+    // (span_lo, span_hi] is in interval `hint` without reading the ticks.
+    double span_lo = 0, span_hi = 0;
+    double accel = 0, decel = 0;
+    Ticks ticks;
+    Phase ph;
+    TimelinePos tp;
+    const fb::Animation* a = nullptr;
+    const fb::Modifier* tl_mods = nullptr;  // the timeline's entry modifiers in place, or null
+    const fb::Tcb* tl_tcb = nullptr;        // the timeline's entry TCB parameters in place, or null
+    std::uint32_t first_channel = 0, channel_count = 0;
 };
 
 struct SensorState {
@@ -132,6 +153,8 @@ struct Player::State {
     std::vector<AnimationState> out;
     std::vector<AnimationState> previous_out;  // out before a seek (player.cpp evaluate)
     std::vector<Channel> channels;
+    std::vector<HotChannel> hot;  // per channel
+    std::vector<Turn> turns;      // per channel on the slerp path
     std::vector<SensorState> sensors;
     SensorIndex index;
     std::vector<std::uint32_t> waiting;  // sensors with arm_wait >= 0 (and stale ones, dropped lazily)
@@ -180,6 +203,13 @@ bool anim_running(const Player::State& s, std::uint32_t anim);
 // channels.cpp
 /// `end`: the animation has finished forwards; every channel shows its last key.
 void evaluate_channel(Player::State& s, Channel& c, const TimelinePos& tp, double position, bool end);
+/// evaluate_channel for channel `c` on a common path (s.hot[c].path is not
+/// general), at timeline position x = tp.x().
+void evaluate_hot(Player::State& s, std::uint32_t c, double x, bool end);
+/// The key segment of a channel on a common path at timeline position x:
+/// key_segment, computed without rounding when x lies inside the segment
+/// read last (forward playback, most frames).
+KeySegment hot_segment(const HotChannel& h, double x);
 /// The path channel `c` of animation `a` plays on (Player::create).
 Path channel_path(const Anim& a, const Channel& c);
 Vec3 sample_position(const Player::State& s, const Channel& c, double tick);

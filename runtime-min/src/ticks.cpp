@@ -24,6 +24,7 @@ Ticks Ticks::plain(std::span<const std::uint32_t> ticks) {
     Ticks t;
     t.plain_ = ticks.data();
     t.count_ = static_cast<std::uint32_t>(ticks.size());
+    t.front_ = t.empty() ? 0 : t[0];
     return t;
 }
 
@@ -33,6 +34,7 @@ Ticks Ticks::packed(const std::uint8_t* keys, std::uint32_t count, std::uint32_t
     t.count_ = count;
     t.base_ = base;
     t.bits_ = bits;
+    t.front_ = t.empty() ? 0 : t[0];
     return t;
 }
 

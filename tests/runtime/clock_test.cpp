@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -60,6 +61,52 @@ TEST_CASE("rt: keys per tick (DECISIONS 4)") {
     // Fewer keys than ticks: clamps at the last key.
     CHECK(rt::key_segment(2.5, 3, 1).last);
     CHECK(rt::key_segment(0, 3, 1).k == 0);
+}
+
+// key_segment as it was written first, with libm's round and ceil: the
+// player's faster one must give exactly this, bit for bit.
+rt::KeySegment key_segment_with_libm(double x, std::uint32_t key_count, std::uint32_t keys_per_tick) {
+    rt::KeySegment out;
+    if (key_count <= 1) {
+        out.last = true;
+        return out;
+    }
+    double y = x * keys_per_tick;
+    const double nearest = std::round(y);
+    if (std::fabs(y - nearest) < 1e-9) y = nearest;
+    if (y <= 0) return out;
+    const double last = key_count - 1;
+    if (y > last) {
+        out.k = key_count - 1;
+        out.last = true;
+        out.s = 1;
+        return out;
+    }
+    const double c = std::ceil(y) - 1;
+    out.k = static_cast<std::uint32_t>(c);
+    out.s = y - c;
+    return out;
+}
+
+TEST_CASE("rt: key_segment is exactly the libm formula, at and near every key") {
+    std::uint64_t mismatches = 0, cases = 0;
+    for (const std::uint32_t keys : {2U, 3U, 50U, 1000U, 4000000U}) {
+        for (const std::uint32_t per_tick : {1U, 2U, 3U, 7U}) {
+            const double end = static_cast<double>(keys) / per_tick + 2;
+            for (double base = -2; base < end; base += base < 60 ? 0.25 : end / 97) {
+                for (const double d : {0.0, 1e-12, -1e-12, 5e-10, -5e-10, 1e-9, -1e-9, 2e-9, -2e-9, 1e-7, 0.5, 1.0 / 3}) {
+                    const double x = base + d;
+                    const rt::KeySegment a = rt::key_segment(x, keys, per_tick);
+                    const rt::KeySegment b = key_segment_with_libm(x, keys, per_tick);
+                    ++cases;
+                    if (a.k != b.k || a.s != b.s || a.last != b.last) ++mismatches;
+                }
+            }
+        }
+    }
+    CHECK(cases > 30000);
+    CHECK(mismatches == 0);
+    CHECK(rt::key_segment(1, 1, 1).last);
 }
 
 TEST_CASE("rt: loop, ping-pong and finishing") {

@@ -76,28 +76,35 @@ public:
     /// Writes key `key` into out[0 .. stride()). Precondition: key < the
     /// interpolator's key_count.
     void read(std::uint32_t key, float* out) const;
-    /// Asks the cache for key `key`'s bytes, ahead of a read (a hint: no
-    /// effect but on time). Precondition: key < the interpolator's key_count.
-    void prefetch(std::uint32_t key) const;
+    /// Where the keys lie: key k's bytes start at byte k * bits / 8 of
+    /// `base` (null when there are none to read: string keys, decimal keys
+    /// of width 0), for asking the cache for them ahead of a read.
+    struct Records {
+        const std::uint8_t* base = nullptr;
+        std::uint32_t bits = 0;
+    };
+    [[nodiscard]] Records records() const;
 
 private:
+    // What read() needs for floats and for decimal keys of up to 4
+    // components comes first, in 64 bytes: the player reads keys of
+    // thousands of channels a frame, each reader one cache line.
     const float* values_ = nullptr;
     const std::uint8_t* packed_ = nullptr;
-    const float* min_ = nullptr;
-    const float* step_ = nullptr;
     const std::int32_t* base_ = nullptr;
-    const std::uint8_t* widths_ = nullptr;
-    // Decimal keys of up to 4 components: base_ and widths_ copied here, so
-    // that a key read touches the packed record only (the player reads keys
-    // of thousands of channels a frame, and each of those small vectors cost
-    // a cache miss).
-    std::int32_t near_base_[4] = {};
-    std::uint8_t near_widths_[4] = {};
     std::uint32_t record_bits_ = 0;  // decimal: sum of widths_
     unsigned digits_ = 0;
     std::uint32_t stride_ = 0;
     unsigned bits_ = 0;
     bool quaternion_ = false;
+    // Decimal keys of up to 4 components: base_ and widths_ copied here, so
+    // that a key read touches the packed record only (each of those small
+    // vectors would cost a cache miss).
+    std::int32_t near_base_[4] = {};
+    std::uint8_t near_widths_[4] = {};
+    const float* min_ = nullptr;
+    const float* step_ = nullptr;
+    const std::uint8_t* widths_ = nullptr;
 };
 
 /// The number of floats per key of Document.interpolators[interpolator]; 0

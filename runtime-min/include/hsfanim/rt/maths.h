@@ -78,8 +78,8 @@ struct TcbParams {
 /// angle and its sine) for evaluation at many s:
 /// slerp(prepare_slerp(a, b), s) is exactly slerp(a, b, s).
 struct Slerp {
-    double a[4] = {0, 0, 0, 1};
-    double b[4] = {0, 0, 0, 1};
+    Quat a;
+    Quat b;  // negated when dot(a, b) < 0
     double omega = 0;
     double sine = 0;
     bool lerp = true;

@@ -56,7 +56,9 @@ public:
     /// The smallest j in [first, size()) with tick j >= r, or size(): a
     /// binary search, O(log size()).
     [[nodiscard]] std::size_t lower_bound(std::size_t first, double r) const;
-    [[nodiscard]] std::uint32_t front() const { return (*this)[0]; }
+    /// Tick 0, kept in the view (the player reads it for every animation of
+    /// every frame). Precondition: !empty().
+    [[nodiscard]] std::uint32_t front() const { return front_; }
     [[nodiscard]] std::uint32_t back() const { return (*this)[count_ - 1]; }
 
 private:
@@ -67,6 +69,7 @@ private:
     std::uint32_t count_ = 0;
     std::uint32_t base_ = 0;
     unsigned bits_ = 0;
+    std::uint32_t front_ = 0;
 };
 
 }  // namespace hsfanim::rt
