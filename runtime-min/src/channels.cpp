@@ -220,13 +220,23 @@ KeySegment segment_at(const Player::State& s, const Channel& c, TimelinePos tp) 
     return key_segment(tp.x(), c.key_count, c.keys_per_tick);
 }
 
+// Key j as stored: what key_value gives on the common paths, which have no
+// modifiers (so no holds to follow), without reading the Channel's other
+// fields (another cache line per channel).
+Quat stored_quat(const Channel& c, std::uint32_t j) {
+    float f[max_key_floats];
+    c.keys.read(j, f);
+    return {f[0], f[1], f[2], f[3]};
+}
+
 // numeric() on the linear paths (no modifiers: linear, no ease), reading
 // keys k and k + 1 once per segment.
 void linear(HotChannel& h, const Channel& c, KeySegment ks, double* out) {
     const std::uint32_t m = h.key_count;
     if (ks.last || m == 1) {
-        const Key key = key_value(c, ks.last ? std::min(ks.k, m - 1) : 0);
-        for (std::uint32_t i = 0; i < 3; ++i) out[i] = key.v[i];
+        float f[max_key_floats];
+        c.keys.read(ks.last ? std::min(ks.k, m - 1) : 0, f);
+        for (std::uint32_t i = 0; i < 3; ++i) out[i] = f[i];
         return;
     }
     if (h.segment != ks.k) {
@@ -249,10 +259,10 @@ void linear(HotChannel& h, const Channel& c, KeySegment ks, double* out) {
 // preparing each segment's slerp once.
 Quat turn(HotChannel& h, Turn& t, const Channel& c, KeySegment ks) {
     const std::uint32_t m = h.key_count;
-    if (ks.last || m == 1) return key_quat(c, ks.last ? std::min(ks.k, m - 1) : 0);
+    if (ks.last || m == 1) return stored_quat(c, ks.last ? std::min(ks.k, m - 1) : 0);
     if (h.segment != ks.k) {
-        const Quat from = h.segment != none && h.segment + 1 == ks.k ? t.next : key_quat(c, ks.k);
-        t.next = key_quat(c, ks.k + 1);
+        const Quat from = h.segment != none && h.segment + 1 == ks.k ? t.next : stored_quat(c, ks.k);
+        t.next = stored_quat(c, ks.k + 1);
         t.slerp = prepare_slerp(from, t.next);
         h.segment = ks.k;
     }
@@ -345,7 +355,7 @@ void evaluate_hot(Player::State& s, std::uint32_t index, double x, bool at_end) 
     HotChannel& h = s.hot[index];
     const Channel& c = s.channels[index];
     const KeySegment ks = at_end ? KeySegment{h.key_count - 1, 1, true} : hot_segment(h, x);
-    TargetState& t = write_target(s, h.target);
+    TargetState& t = write_pose(s, h.target);
     if (h.path == Path::slerp) {
         t.rotation = turn(h, s.turns[h.turn], c, ks);
     } else {

@@ -187,11 +187,17 @@ void evaluate(Player::State& s) {
         evaluate_animation(s, i);
         s.out[i].changed = differs(s.out[i], before);
     }
+    // Only a written target's matrix can change. For one whose pose alone
+    // was kept, changed_matrix is found here, against the matrix before.
     for (std::size_t k = 0; k < s.written_count; ++k) {
         const std::uint32_t t = s.written[k];
         TargetState& ts = s.targets[t];
         if (ts.matrix_key) continue;
-        ts.matrix = compose(ts.translation, ts.rotation, ts.scale, s.pivots[t]);
+        const Mat4 m = compose(ts.translation, ts.rotation, ts.scale, s.pivots[t]);
+        if (s.written_in[t].all != s.call) {
+            ts.changed = std::memcmp(m.m, ts.matrix.m, sizeof m.m) != 0 ? changed_matrix : 0U;
+        }
+        ts.matrix = m;
     }
 }
 
@@ -201,7 +207,7 @@ void begin(Player::State& s) {
     for (std::size_t k = 0; k < s.written_count; ++k) s.targets[s.written[k]].changed = 0;
     s.written_count = 0;
     if (++s.call == 0) {  // after 2^32 calls: no target is marked written by the new call 1
-        std::fill(s.written_in.begin(), s.written_in.end(), 0U);
+        std::fill(s.written_in.begin(), s.written_in.end(), Player::State::Written{});
         s.call = 1;
     }
     std::copy(s.trails.begin(), s.trails.end(), s.previous_trails.begin());
@@ -219,13 +225,19 @@ void finish(Player::State& s) {
     const CameraState& pc = s.previous_camera;
     s.camera.changed = !same(s.camera.position, pc.position) || !same(s.camera.target, pc.target) ||
                        !same(s.camera.up, pc.up) || s.camera.field[0] != pc.field[0] || s.camera.field[1] != pc.field[1];
+    const auto pose_changes = [](const TargetState& t, const Vec3& translation, const Quat& rotation, const Vec3& scale) {
+        return (same(t.translation, translation) ? 0U : changed_translation) |
+               (same(t.rotation, rotation) ? 0U : changed_rotation) | (same(t.scale, scale) ? 0U : changed_scale);
+    };
     for (std::size_t k = 0; k < s.written_count; ++k) {
         TargetState& t = s.targets[s.written[k]];
+        if (s.written_in[s.written[k]].all != s.call) {  // the pose alone, and the matrix (evaluate)
+            const Pose& p = s.previous_pose[s.written[k]];
+            t.changed = pose_changes(t, p.translation, p.rotation, p.scale) | (t.changed & changed_matrix);
+            continue;
+        }
         const TargetState& p = s.previous[s.written[k]];
-        std::uint32_t c = 0;
-        if (!same(t.translation, p.translation)) c |= changed_translation;
-        if (!same(t.rotation, p.rotation)) c |= changed_rotation;
-        if (!same(t.scale, p.scale)) c |= changed_scale;
+        std::uint32_t c = pose_changes(t, p.translation, p.rotation, p.scale);
         if (std::memcmp(t.matrix.m, p.matrix.m, sizeof t.matrix.m) != 0) c |= changed_matrix;
         if (t.visible != p.visible) c |= changed_visible;
         if (t.attribute != p.attribute) c |= changed_attribute;
@@ -508,6 +520,7 @@ std::optional<Player> Player::create(const Program& program) {
     s->initial = s->targets;
     s->written.resize(nt);
     s->written_in.resize(nt);
+    s->previous_pose.resize(nt);
     s->previous_colors = s->colors;
     s->previous_trails = s->trails;
     s->previous_out = s->out;

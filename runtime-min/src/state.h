@@ -43,6 +43,13 @@ struct alignas(64) HotChannel {
     float from[3] = {}, to[3] = {};     // linear paths: keys `segment` and segment + 1
 };
 
+/// What the common paths write of a target.
+struct Pose {
+    Vec3 translation;
+    Quat rotation;
+    Vec3 scale;
+};
+
 /// The slerp path's segment: keys `segment` to `next`, prepared.
 struct Turn {
     Slerp slerp;
@@ -172,22 +179,50 @@ struct Player::State {
     int depth = 0;                             // nesting of sensor evaluations (DOACTION chains)
     // What the current call wrote, so that begin and finish (player.cpp)
     // touch those targets only: written[0 .. written_count) are the targets
-    // written since the call began, each once (write_target), with their
-    // state before the call in `previous`. A seek writes every target.
-    std::vector<std::uint32_t> written;     // capacity: every target
+    // written since the call began, each once, with their state before the
+    // call kept on the first write: the pose alone in previous_pose
+    // (write_pose: all that the common paths write), the whole state in
+    // `previous` (write_target). A seek writes every target.
+    std::vector<std::uint32_t> written;  // capacity: every target
     std::size_t written_count = 0;
-    std::vector<std::uint32_t> written_in;  // per target: the call that wrote it last
-    std::uint32_t call = 0;                 // the current call, counting from 1
-    bool rewound = false;                   // the current call is a seek
+    struct Written {
+        std::uint32_t pose = 0;  // the last call that kept the target's pose alone
+        std::uint32_t all = 0;   // ... its whole state
+    };
+    std::vector<Written> written_in;  // per target
+    std::vector<Pose> previous_pose;  // per target
+    std::uint32_t call = 0;           // the current call, counting from 1
+    bool rewound = false;             // the current call is a seek
 };
 
-/// Target `t` for writing: every write to a TargetState goes through here.
-/// Its first write in a call keeps the state before the call for finish.
-inline TargetState& write_target(Player::State& s, std::uint32_t t) {
-    if (s.written_in[t] != s.call) {
-        s.written_in[t] = s.call;
-        s.previous[t] = s.targets[t];
+/// Target `t` for writing its translation, rotation or scale, and nothing
+/// else: its first write in a call keeps its pose before the call for finish.
+inline TargetState& write_pose(Player::State& s, std::uint32_t t) {
+    Player::State::Written& w = s.written_in[t];
+    if (w.pose != s.call && w.all != s.call) {
+        w.pose = s.call;
+        const TargetState& ts = s.targets[t];
+        s.previous_pose[t] = {ts.translation, ts.rotation, ts.scale};
         s.written[s.written_count++] = t;
+    }
+    return s.targets[t];
+}
+
+/// Target `t` for writing anything: its first write in a call keeps its
+/// whole state before the call for finish (the pose as write_pose kept it,
+/// when it came first: nothing else changes before the matrix is composed).
+inline TargetState& write_target(Player::State& s, std::uint32_t t) {
+    Player::State::Written& w = s.written_in[t];
+    if (w.all != s.call) {
+        w.all = s.call;
+        TargetState& p = s.previous[t];
+        p = s.targets[t];
+        if (w.pose == s.call) {
+            const Pose& q = s.previous_pose[t];
+            p.translation = q.translation, p.rotation = q.rotation, p.scale = q.scale;
+        } else {
+            s.written[s.written_count++] = t;
+        }
     }
     return s.targets[t];
 }

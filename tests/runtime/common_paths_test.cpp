@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <string>
 
+#include "../fuzz/fuzz_play.h"
 #include "hsfanim/fb/hsfanim_generated.h"
 #include "rt_compile.h"
 
@@ -92,4 +93,30 @@ TEST_CASE("rt: the common paths play exactly what the general path plays") {
         compare();
     }
     CHECK(compared > 600);
+}
+
+TEST_CASE("rt: changed bits when the common and the general path write one target in one call") {
+    // Animation order decides who writes last (DECISIONS: animation order,
+    // then document order); the general one first, then the common one, and
+    // the other way round, on the same component and on others, with a
+    // colour (a general channel that writes no pose) beside them.
+    const std::string common = "<PosInterpolator>[0 0 0] [4 0 0] [4 0 0] [0 0 0]</PosInterpolator>"
+                               "<QuatRotInterpolator>[0 0 0 1] [0 0 1 0] [0 1 0 0] [0 0 0 1]</QuatRotInterpolator>";
+    const std::string general = "<PosInterpolator>[l 0 0 0] [l 4 0 0] [l 0 0 0] [l 0 0 0]</PosInterpolator>"
+                                "<ColorInterpolator Type=\"diffuse\">[1 0 0] [0 1 0] [0 1 0] [0 0 1]</ColorInterpolator>";
+    for (const bool general_first : {true, false}) {
+        const std::string& a = general_first ? general : common;
+        const std::string& b = general_first ? common : general;
+        const std::string xml = "<Animdef TicksPerSecond=\"4\">"
+                                "<Animation Name=\"a\" Target=\"SPATH:MODEL/t\" Loop=\"1\"><Timeline>0 2 3 6</Timeline>" +
+                                a + "</Animation><Animation Name=\"b\" Target=\"SPATH:MODEL/t\" Loop=\"1\" Delay=\"1\">"
+                                    "<Timeline>0 1 3 4</Timeline>" + b + "</Animation></Animdef>";
+        rt_test::Played played(xml);
+        hsfanim::fuzz::play_and_check(*played.program);  // traps on a changed bit a full comparison disagrees with
+        for (int frame = 0; frame < 40; ++frame) {
+            const hsfanim::fuzz::Before before(*played);
+            played->advance_ticks(frame % 3 == 0 ? 1 : 0.5);
+            before.check(*played);
+        }
+    }
 }
