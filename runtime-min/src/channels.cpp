@@ -220,6 +220,27 @@ KeySegment segment_at(const Player::State& s, const Channel& c, TimelinePos tp) 
     return key_segment(tp.x(), c.key_count, c.keys_per_tick);
 }
 
+// The key segment of a channel on a common path at timeline position x:
+// key_segment, computed without rounding when x lies in the segment read
+// last (forward playback, most frames).
+KeySegment hot_segment(const HotChannel& h, double x) {
+    if (h.segment != none) {
+        // key_segment snaps y to the nearest integer within 1e-9, then takes
+        // ceil(y) - 1. In segment k, more than 1e-9 past its start, that is
+        // (k, y - k) strictly inside and (k, 1) within 1e-9 of its end (a
+        // frame on a key's tick). Both distances are computed exactly
+        // (Sterbenz), as key_segment computes the one to the nearer integer.
+        const double y = x * h.keys_per_tick;
+        const double k = h.segment;
+        const double d = y - k;
+        if (d > 1e-9) {
+            if ((k + 1) - y > 1e-9) return {h.segment, d, false};
+            if (std::fabs(y - (k + 1)) < 1e-9) return {h.segment, 1, false};
+        }
+    }
+    return key_segment(x, h.key_count, h.keys_per_tick);
+}
+
 // Key j as stored: what key_value gives on the common paths, which have no
 // modifiers (so no holds to follow), without reading the Channel's other
 // fields (another cache line per channel).
@@ -314,6 +335,23 @@ void capture(Player::State& s, Channel& c) {
     }
 }
 
+// evaluate_channel for channel `index` on a common path, at timeline
+// position x: what the switch there does for its kind, without its lookups.
+void evaluate_hot(Player::State& s, std::uint32_t index, double x, bool at_end) {
+    HotChannel& h = s.hot[index];
+    const Channel& c = s.channels[index];
+    const KeySegment ks = at_end ? KeySegment{h.key_count - 1, 1, true} : hot_segment(h, x);
+    TargetState& t = write_pose(s, h.target);
+    if (h.path == Path::slerp) {
+        t.rotation = turn(h, s.turns[h.turn], c, ks);
+    } else {
+        double v[3];
+        linear(h, c, ks, v);
+        (h.path == Path::linear_pos ? t.translation : t.scale) = v3(v);
+    }
+    if (h.camera) camera_apply(s, c, t);
+}
+
 }  // namespace
 
 Path channel_path(const Anim& a, const Channel& c) {
@@ -333,37 +371,33 @@ Vec3 sample_position(const Player::State& s, const Channel& c, double tick) {
     return v3(p);
 }
 
-KeySegment hot_segment(const HotChannel& h, double x) {
-    if (h.segment != none) {
-        // key_segment snaps y to the nearest integer within 1e-9, then takes
-        // ceil(y) - 1. In segment k, more than 1e-9 past its start, that is
-        // (k, y - k) strictly inside and (k, 1) within 1e-9 of its end (a
-        // frame on a key's tick). Both distances are computed exactly
-        // (Sterbenz), as key_segment computes the one to the nearer integer.
-        const double y = x * h.keys_per_tick;
-        const double k = h.segment;
-        const double d = y - k;
-        if (d > 1e-9) {
-            if ((k + 1) - y > 1e-9) return {h.segment, d, false};
-            if (std::fabs(y - (k + 1)) < 1e-9) return {h.segment, 1, false};
-        }
+
+void prefetch_keys(Player::State& s, const Anim& a) {
+    const double x = a.tp.x();
+    const std::uint32_t first = a.first_channel, end = a.first_channel + a.channel_count;
+    const HotChannel* hot = s.hot.data();
+    const Channel* channels = s.channels.data();
+    for (std::uint32_t c = first; c < end; ++c) {
+        const HotChannel& h = hot[c];
+        if (h.path == Path::general) continue;
+        const KeySegment ks = hot_segment(h, x);
+        if (ks.last || ks.k == h.segment || h.keys.base == nullptr) continue;
+        __builtin_prefetch(&channels[c].keys);
+        __builtin_prefetch(h.keys.base + std::uint64_t{ks.k} * h.keys.bits / 8);
+        __builtin_prefetch(h.keys.base + std::uint64_t{ks.k + 1} * h.keys.bits / 8);
     }
-    return key_segment(x, h.key_count, h.keys_per_tick);
 }
 
-void evaluate_hot(Player::State& s, std::uint32_t index, double x, bool at_end) {
-    HotChannel& h = s.hot[index];
-    const Channel& c = s.channels[index];
-    const KeySegment ks = at_end ? KeySegment{h.key_count - 1, 1, true} : hot_segment(h, x);
-    TargetState& t = write_pose(s, h.target);
-    if (h.path == Path::slerp) {
-        t.rotation = turn(h, s.turns[h.turn], c, ks);
-    } else {
-        double v[3];
-        linear(h, c, ks, v);
-        (h.path == Path::linear_pos ? t.translation : t.scale) = v3(v);
+void evaluate_channels(Player::State& s, const Anim& a, bool end) {
+    const double x = a.tp.x();
+    const std::uint32_t first = a.first_channel, last = a.first_channel + a.channel_count;
+    for (std::uint32_t c = first; c < last; ++c) {
+        if (s.hot[c].path != Path::general) {
+            evaluate_hot(s, c, x, end);
+        } else {
+            evaluate_channel(s, s.channels[c], a.tp, a.ph.position, end);
+        }
     }
-    if (h.camera) camera_apply(s, c, t);
 }
 
 void evaluate_channel(Player::State& s, Channel& c, const TimelinePos& tp, double position, bool at_end) {

@@ -116,27 +116,6 @@ void locate_all(Player::State& s) {
     }
 }
 
-// Asks the cache for what animation `i`'s channels on the common paths will
-// read on entering a new key segment: the key records and the Channel that
-// reads them. Pass 2 calls this for every animation, a few ahead of the one
-// it evaluates: in a large program those loads are random and were most of
-// a seek's time; asked for early, they overlap instead of each waiting for
-// the one before.
-void prefetch_keys(Player::State& s, std::size_t i) {
-    if (i >= s.anims.size() || !s.anims[i].located) return;
-    const Anim& a = s.anims[i];
-    const double x = a.tp.x();
-    for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) {
-        const HotChannel& h = s.hot[c];
-        if (h.path == Path::general) continue;
-        const KeySegment ks = hot_segment(h, x);
-        if (ks.last || ks.k == h.segment || h.keys.base == nullptr) continue;
-        __builtin_prefetch(&s.channels[c].keys);
-        __builtin_prefetch(h.keys.base + std::uint64_t{ks.k} * h.keys.bits / 8);
-        __builtin_prefetch(h.keys.base + std::uint64_t{ks.k + 1} * h.keys.bits / 8);
-    }
-}
-
 constexpr std::size_t prefetch_ahead = 8;  // animations
 
 bool same(const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
@@ -164,25 +143,23 @@ void evaluate_animation(Player::State& s, std::uint32_t i) {
     o.position = ph.position;
     o.running = a.runs && a.r >= first_tick(a);
     a.evaluate_once = false;
-    if (!a.located) return;
-    const bool end = ph.finished && !a.rloop;
-    const double x = a.tp.x();
-    for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) {
-        if (s.hot[c].path != Path::general) {
-            evaluate_hot(s, c, x, end);
-        } else {
-            evaluate_channel(s, s.channels[c], a.tp, ph.position, end);
-        }
-    }
+    if (a.located) evaluate_channels(s, a, ph.finished && !a.rloop);
 }
 
 // Every call evaluates once, at its end: out's `changed` is set here, against
 // out before the call (a seek reset it, so its state before is previous_out).
 void evaluate(Player::State& s) {
     locate_all(s);
-    for (std::size_t i = 0; i < prefetch_ahead; ++i) prefetch_keys(s, i);
+    // Pass 2 asks the cache for what the channels of the animation a few
+    // ahead will read on entering a new key segment: in a large program those
+    // loads are random and were most of a seek's time; asked for early, they
+    // overlap instead of each waiting for the one before.
+    const auto prefetch = [&](std::size_t i) {
+        if (i < s.anims.size() && s.anims[i].located) prefetch_keys(s, s.anims[i]);
+    };
+    for (std::size_t i = 0; i < prefetch_ahead; ++i) prefetch(i);
     for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
-        prefetch_keys(s, i + prefetch_ahead);
+        prefetch(i + prefetch_ahead);
         const AnimationState before = s.rewound ? s.previous_out[i] : s.out[i];
         evaluate_animation(s, i);
         s.out[i].changed = differs(s.out[i], before);

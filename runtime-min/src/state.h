@@ -27,7 +27,7 @@ namespace hsfanim::rt {
 enum class Path : std::uint8_t { general, linear_pos, linear_scale, slerp };
 
 /// What a frame of a common path reads of a channel (channels.cpp
-/// evaluate_hot): one cache line, so that a frame of thousands of channels
+/// evaluate_hot, prefetch_keys): one cache line, so that a frame of thousands of channels
 /// streams through memory instead of missing the cache on each.
 struct alignas(64) HotChannel {
     Path path = Path::general;
@@ -238,13 +238,11 @@ bool anim_running(const Player::State& s, std::uint32_t anim);
 // channels.cpp
 /// `end`: the animation has finished forwards; every channel shows its last key.
 void evaluate_channel(Player::State& s, Channel& c, const TimelinePos& tp, double position, bool end);
-/// evaluate_channel for channel `c` on a common path (s.hot[c].path is not
-/// general), at timeline position x = tp.x().
-void evaluate_hot(Player::State& s, std::uint32_t c, double x, bool end);
-/// The key segment of a channel on a common path at timeline position x:
-/// key_segment, computed without rounding when x lies inside the segment
-/// read last (forward playback, most frames).
-KeySegment hot_segment(const HotChannel& h, double x);
+/// Evaluates the channels of animation `a` at a.tp (located), in document order.
+void evaluate_channels(Player::State& s, const Anim& a, bool end);
+/// Asks the cache for the keys (and their readers) that a's channels on the
+/// common paths will read on entering a new key segment at a.tp.
+void prefetch_keys(Player::State& s, const Anim& a);
 /// The path channel `c` of animation `a` plays on (Player::create).
 Path channel_path(const Anim& a, const Channel& c);
 Vec3 sample_position(const Player::State& s, const Channel& c, double tick);
