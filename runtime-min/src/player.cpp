@@ -64,12 +64,12 @@ bool clock_runs(const Player::State& s, std::uint32_t i) {
     return true;
 }
 
-// The ticks an animation waits once its parent has started (top level: from tick 0).
-double child_wait(const Player::State& s, std::uint32_t i) {
-    const fb::Animation* a = s.anims[i].a;
-    if (a->parent() < 0) return static_cast<double>(s.doc->delay()) + a->delay();
-    const fb::Animation* p = s.anims[static_cast<std::size_t>(a->parent())].a;
-    return a->delay() > p->delay() ? static_cast<double>(a->delay() - p->delay()) : 0.0;
+// The ticks an animation waits once its parent has started (top level: from
+// tick 0); Anim::child_wait keeps it (Player::create).
+double child_wait(const fb::Document& d, const fb::Animation& a) {
+    if (a.parent() < 0) return static_cast<double>(d.delay()) + a.delay();
+    const fb::Animation* p = d.animations()->Get(static_cast<uoffset_t>(a.parent()));
+    return a.delay() > p->delay() ? static_cast<double>(a.delay() - p->delay()) : 0.0;
 }
 
 template <class F>
@@ -86,9 +86,16 @@ void set_hint(Anim& a, std::uint32_t k) {
     a.span_hi = span ? a.ticks[k + 1] : 0;  // an empty span holds no position
 }
 
+// Back to locate's search from interval 0 (without reading the ticks: a seek
+// does this for every animation).
+void forget_hint(Anim& a) {
+    a.hint = 0;
+    a.span_lo = a.span_hi = 0;
+}
+
 void reset_channels(Player::State& s, std::uint32_t anim) {
     Anim& a = s.anims[anim];
-    set_hint(a, 0);
+    forget_hint(a);
     for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) s.channels[c].captured = false;
 }
 
@@ -299,9 +306,9 @@ bool anim_running(const Player::State& s, std::uint32_t anim) {
 void schedule_initial(Player::State& s) {
     for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
         Anim& a = s.anims[i];
-        a.scheduled = a.a->active();
-        a.wait = child_wait(s, i);
-        a.r = a.a->current_tick();
+        a.scheduled = a.active;
+        a.wait = a.child_wait;
+        a.r = a.current_tick;
         a.finished = false;
         a.evaluate_once = false;
     }
@@ -328,7 +335,7 @@ void rewind(Player::State& s, std::uint32_t anim) {
     subtree(s, anim, [&](Anim& a, std::uint32_t j) {
         a.finished = false;
         a.r = 0;
-        a.wait = j == anim ? 0 : child_wait(s, j);
+        a.wait = j == anim ? 0 : a.child_wait;
         reset_channels(s, j);
     });
 }
@@ -397,6 +404,9 @@ std::optional<Player> Player::create(const Program& program) {
             a.first = a.ticks[0];
         }
         a.parent = fa->parent();
+        a.active = fa->active();
+        a.child_wait = child_wait(d, *fa);
+        a.current_tick = fa->current_tick();
         a.loop = fa->loop();
         a.rloop = fa->rloop();
         a.has_timeline = fa->timeline() >= 0;
@@ -407,6 +417,9 @@ std::optional<Player> Player::create(const Program& program) {
             ch.animation = i;
             ch.ip = d.interpolators()->Get(fa->first_interpolator() + k);
             if (ch.ip->modifiers() != nullptr) ch.mods = ch.ip->modifiers()->Get(0);
+            if (ch.mods != nullptr && (ch.mods[0].flags() & fb::KeyFlags::Hold) != fb::KeyFlags::NONE) {
+                s->capturing.push_back(c);
+            }
             ch.keys = KeyReader(*ch.ip);
             ch.key_count = ch.ip->key_count();
             ch.keys_per_tick = ch.ip->keys_per_tick();
@@ -531,8 +544,8 @@ void Player::seek(double tick) {
     for (ColorState& c : s.colors) c.set = false, c.rgb = {};
     for (TrailState& t : s.trails) t.first = t.last = 0;
     for (AnimationState& o : s.out) o = AnimationState{};
-    for (Channel& c : s.channels) c.captured = false;
-    for (Anim& a : s.anims) set_hint(a, 0);
+    for (std::uint32_t c : s.capturing) s.channels[c].captured = false;
+    for (Anim& a : s.anims) forget_hint(a);
     s.pending_count = 0;
     s.depth = 0;
     schedule_initial(s);

@@ -106,6 +106,11 @@ struct Anim {
     const fb::Modifier* tl_mods = nullptr;  // the timeline's entry modifiers in place, or null
     const fb::Tcb* tl_tcb = nullptr;        // the timeline's entry TCB parameters in place, or null
     std::uint32_t first_channel = 0, channel_count = 0;
+    // Where it starts (a seek, RESET, RESTART): Active, its wait once its
+    // parent has started (player.cpp child_wait) and CurrentTick.
+    bool active = false;
+    double child_wait = 0;
+    double current_tick = 0;
 };
 
 struct SensorState {
@@ -162,6 +167,7 @@ struct Player::State {
     std::vector<Channel> channels;
     std::vector<HotChannel> hot;  // per channel
     std::vector<Turn> turns;      // per channel on the slerp path
+    std::vector<std::uint32_t> capturing;  // the channels whose key 0 is '*' (Channel::captured)
     std::vector<SensorState> sensors;
     SensorIndex index;
     std::vector<std::uint32_t> waiting;  // sensors with arm_wait >= 0 (and stale ones, dropped lazily)
