@@ -60,13 +60,16 @@ add_test(NAME cli.compile_setup COMMAND ${CMAKE_COMMAND} -E rm -rf ${out})
 add_test(NAME cli.compile_setup_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${out})
 set_tests_properties(cli.compile_setup cli.compile_setup_dir PROPERTIES FIXTURES_SETUP compile_out)
 set_tests_properties(cli.compile_setup_dir PROPERTIES DEPENDS cli.compile_setup)
-# hsfanim_compile_test(NAME [AFTER test] ...): hsfanim_cli_test using the output fixture.
+# hsfanim_compile_test(NAME [AFTER test] ...): hsfanim_cli_test using the output fixture;
+# AFTER names the test that writes what this one reads, as a fixture, so that
+# ctest -R NAME runs that one first too.
 function(hsfanim_compile_test name)
   cmake_parse_arguments(C "" "AFTER" "" ${ARGN})
   hsfanim_cli_test(${name} ${C_UNPARSED_ARGUMENTS})
   set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED compile_out)
   if(C_AFTER)
-    set_tests_properties(cli.${name} PROPERTIES DEPENDS cli.${C_AFTER})
+    set_tests_properties(cli.${C_AFTER} PROPERTIES FIXTURES_SETUP written_by_${C_AFTER})
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED "compile_out;written_by_${C_AFTER}")
   endif()
 endfunction()
 
