@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 
 #include "hsfanim/fb/hsfanim_generated.h"
 
@@ -71,6 +72,16 @@ inline std::uint32_t read_bits(const std::uint8_t* data, std::uint64_t pos, unsi
     std::uint64_t word = 0;
     unsigned shift = 0;
     for (std::uint64_t b = pos >> 3; b <= last; ++b, shift += 8) word |= std::uint64_t{data[b]} << shift;
+    return static_cast<std::uint32_t>((word >> (pos & 7U)) & ((std::uint64_t{1} << n) - 1U));
+}
+
+/// read_bits with one 64-bit load: the same value when data[pos / 8 ..
+/// pos / 8 + 8) is readable (the caller knows) and n <= 32 (57 bits follow
+/// any bit of the first byte). Little-endian hosts (runtime-min's
+/// requirement, state.h).
+inline std::uint32_t read_bits_word(const std::uint8_t* data, std::uint64_t pos, unsigned n) {
+    std::uint64_t word;
+    std::memcpy(&word, data + (pos >> 3), sizeof word);
     return static_cast<std::uint32_t>((word >> (pos & 7U)) & ((std::uint64_t{1} << n) - 1U));
 }
 

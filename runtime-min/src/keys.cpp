@@ -39,21 +39,32 @@ KeyReader::KeyReader(const fb::Interpolator& ip) {
     const fb::InterpolatorKind kind = ip.kind();
     if (layout::string_keys(kind)) return;
     stride_ = layout::stride(kind);
+    const flatbuffers::Vector<std::uint8_t>* packed = nullptr;
     if (ip.dec_base() != nullptr) {
-        *this = decimal(ip.dec_keys() != nullptr ? ip.dec_keys()->data() : nullptr, ip.dec_base()->data(),
-                        ip.dec_bits()->data(), stride_, ip.dec_digits());
-        return;
+        packed = ip.dec_keys();
+        *this = decimal(packed != nullptr ? packed->data() : nullptr, ip.dec_base()->data(), ip.dec_bits()->data(),
+                        stride_, ip.dec_digits());
+    } else {
+        bits_ = static_cast<std::uint8_t>(ip.quant_bits());
+        if (bits_ == 0) {
+            values_ = ip.values() != nullptr ? ip.values()->data() : nullptr;
+            return;
+        }
+        packed = ip.quant_keys();
+        packed_ = packed->data();
+        quaternion_ = kind == fb::InterpolatorKind::QuatRot;
+        if (!quaternion_) {
+            min_ = ip.quant_min()->data();
+            step_ = ip.quant_step()->data();
+        }
     }
-    bits_ = ip.quant_bits();
-    if (bits_ == 0) {
-        values_ = ip.values() != nullptr ? ip.values()->data() : nullptr;
-        return;
-    }
-    packed_ = ip.quant_keys()->data();
-    quaternion_ = kind == fb::InterpolatorKind::QuatRot;
-    if (!quaternion_) {
-        min_ = ip.quant_min()->data();
-        step_ = ip.quant_step()->data();
+    // Key k's fields start at most at byte ((k + 1) * R - 1) / 8 of the
+    // vector (R bits a record): 8 bytes from there are inside it for every
+    // k + 1 <= 8 * (size - 8) / R.
+    const std::uint64_t record = records().bits;
+    if (packed != nullptr && record > 0 && packed->size() > 8) {
+        word_keys_ = static_cast<std::uint32_t>(
+            std::min<std::uint64_t>(ip.key_count(), std::uint64_t{8} * (packed->size() - 8) / record));
     }
 }
 
@@ -71,7 +82,7 @@ KeyReader KeyReader::quantized(const std::uint8_t* packed, const float* min, con
     r.min_ = min;
     r.step_ = step;
     r.stride_ = stride;
-    r.bits_ = bits;
+    r.bits_ = static_cast<std::uint8_t>(bits);
     return r;
 }
 
@@ -79,7 +90,7 @@ KeyReader KeyReader::quaternions(const std::uint8_t* packed, unsigned bits) {
     KeyReader r;
     r.packed_ = packed;
     r.stride_ = 4;
-    r.bits_ = bits;
+    r.bits_ = static_cast<std::uint8_t>(bits);
     r.quaternion_ = true;
     return r;
 }
@@ -91,7 +102,7 @@ KeyReader KeyReader::decimal(const std::uint8_t* packed, const std::int32_t* bas
     r.base_ = base;
     r.widths_ = widths;
     r.stride_ = stride;
-    r.digits_ = digits;
+    r.digits_ = static_cast<std::uint8_t>(digits);
     for (std::uint32_t i = 0; i < stride; ++i) r.record_bits_ += widths[i];
     if (stride <= 4) {
         std::copy(base, base + stride, r.near_base_);
@@ -101,12 +112,17 @@ KeyReader KeyReader::decimal(const std::uint8_t* packed, const std::int32_t* bas
 }
 
 void KeyReader::read(std::uint32_t key, float* out) const {
+    // The same bits either way: one 64-bit load where 8 bytes remain, else byte by byte.
+    const bool words = key < word_keys_;
+    const auto field = [&](std::uint64_t at, unsigned n) {
+        return words ? layout::read_bits_word(packed_, at, n) : layout::read_bits(packed_, at, n);
+    };
     if (base_ != nullptr) {
         const std::int32_t* base = stride_ <= 4 ? near_base_ : base_;
         const std::uint8_t* widths = stride_ <= 4 ? near_widths_ : widths_;
         std::uint64_t at = std::uint64_t{key} * record_bits_;
         for (std::uint32_t i = 0; i < stride_; ++i) {
-            out[i] = decimal_value(base[i], digits_, layout::read_bits(packed_, at, widths[i]));
+            out[i] = decimal_value(base[i], digits_, field(at, widths[i]));
             at += widths[i];
         }
         return;
@@ -119,17 +135,17 @@ void KeyReader::read(std::uint32_t key, float* out) const {
     std::uint64_t at = std::uint64_t{key} * quant_record_bits(quaternion_, stride_, bits_);
     if (!quaternion_) {
         for (std::uint32_t i = 0; i < stride_; ++i, at += bits_) {
-            out[i] = dequantize(min_[i], step_[i], layout::read_bits(packed_, at, bits_));
+            out[i] = dequantize(min_[i], step_[i], field(at, bits_));
         }
         return;
     }
-    const std::uint32_t largest = layout::read_bits(packed_, at, 2);
-    const bool negative = layout::read_bits(packed_, at + 2, 1) != 0;
+    const std::uint32_t largest = field(at, 2);
+    const bool negative = field(at + 2, 1) != 0;
     at += 3;
     double sum = 0;
     for (std::uint32_t i = 0; i < 4; ++i) {
         if (i == largest) continue;
-        const double c = dequantize_small(layout::read_bits(packed_, at, bits_), bits_);
+        const double c = dequantize_small(field(at, bits_), bits_);
         at += bits_;
         sum += c * c;
         out[i] = static_cast<float>(c);

@@ -395,3 +395,72 @@ TEST_CASE(
     CHECK(refused > 0);
     CHECK(played > 0);
 }
+
+TEST_CASE("rt keys: an interpolator's reader (64-bit loads where 8 bytes remain) reads what the byte reader reads") {
+    // 40 keys a track: most are read with one load per field, the last few
+    // byte by byte; decimal keys (the default), then quantized at 7 bits
+    // (fields straddling bytes) and at 16.
+    std::string body;
+    const auto track = [&](const char* element, int stride, double scale) {
+        body += std::string("<") + element + ">";
+        for (int k = 0; k < 40; ++k) {
+            body += "[";
+            for (int i = 0; i < stride; ++i) body += (i ? " " : "") + std::to_string((k * 37 + i * 11) % 23 * scale - 1);
+            body += "] ";
+        }
+        body += std::string("</") + element + ">";
+    };
+    track("PosInterpolator", 3, 0.125);
+    track("ScaleInterpolator", 3, 0.01);
+    track("AxisRotInterpolator", 1, 7.5);
+    body += "<QuatRotInterpolator>";
+    for (int k = 0; k < 40; ++k) {
+        const double a = k * 0.3;
+        body += "[0 " + std::to_string(std::sin(a)) + " 0 " + std::to_string(std::cos(a)) + "] ";
+    }
+    body += "</QuatRotInterpolator>";
+    std::string ticks;
+    for (int k = 0; k < 40; ++k) ticks += std::to_string(k * 3) + " ";
+    const std::string xml = "<Animdef TicksPerSecond=\"10\"><Animation Name=\"a\" Target=\"SPATH:MODEL/x\"><Timeline>" +
+                            ticks + "</Timeline>" + body + "</Animation></Animdef>";
+    for (const unsigned bits : {0U, 7U, 16U}) {
+        hsfanim::diag::DiagnosticSink sink(hsfanim::diag::SinkOptions{});
+        auto doc = hsfanim::model::load(xml, "t.xml", hsfanim::model::LoadOptions{}, sink);
+        REQUIRE(doc.has_value());
+        (void)hsfanim::check::check(*doc, hsfanim::check::CheckOptions{}, sink);
+        REQUIRE(!sink.has_errors());
+        hsfanim::lower::LowerOptions options;
+        options.quantize.enabled = bits != 0;
+        options.quantize.bits = bits;
+        options.quantize.even_if_larger = true;
+        const auto bytes = hsfanim::lower::lower(*doc, hsfanim::check::resolve(*doc), options, sink);
+        REQUIRE(bytes.has_value());
+        const auto program = rt::Program::open(bytes->data(), bytes->size(), nullptr);
+        REQUIRE(program.has_value());
+        std::size_t compared = 0;
+        for (const hsfanim::fb::Interpolator* ip : *program->document().interpolators()) {
+            const rt::KeyReader reader(*ip);
+            rt::KeyReader bytewise;
+            if (ip->dec_base() != nullptr) {
+                REQUIRE(bits == 0);
+                bytewise = rt::KeyReader::decimal(ip->dec_keys() ? ip->dec_keys()->data() : nullptr, ip->dec_base()->data(),
+                                                  ip->dec_bits()->data(), reader.stride(), ip->dec_digits());
+            } else if (ip->quant_bits() != 0 && ip->kind() == hsfanim::fb::InterpolatorKind::QuatRot) {
+                bytewise = rt::KeyReader::quaternions(ip->quant_keys()->data(), ip->quant_bits());
+            } else if (ip->quant_bits() != 0) {
+                bytewise = rt::KeyReader::quantized(ip->quant_keys()->data(), ip->quant_min()->data(),
+                                                    ip->quant_step()->data(), reader.stride(), ip->quant_bits());
+            } else {
+                continue;  // floats: no bit fields
+            }
+            for (std::uint32_t k = 0; k < ip->key_count(); ++k) {
+                float a[rt::max_key_floats], b[rt::max_key_floats];
+                reader.read(k, a);
+                bytewise.read(k, b);
+                CHECK(std::memcmp(a, b, reader.stride() * sizeof(float)) == 0);
+                ++compared;
+            }
+        }
+        CHECK(compared >= (bits == 0 ? 120U : 160U));
+    }
+}

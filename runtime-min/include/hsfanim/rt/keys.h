@@ -93,9 +93,13 @@ private:
     const std::uint8_t* packed_ = nullptr;
     const std::int32_t* base_ = nullptr;
     std::uint32_t record_bits_ = 0;  // decimal: sum of widths_
-    unsigned digits_ = 0;
+    // Keys below this have 8 readable bytes at every field's first byte, so
+    // a field is one 64-bit load (set from the vector's size by the
+    // interpolator constructor; 0: every field read byte by byte).
+    std::uint32_t word_keys_ = 0;
     std::uint32_t stride_ = 0;
-    unsigned bits_ = 0;
+    std::uint8_t digits_ = 0;
+    std::uint8_t bits_ = 0;
     bool quaternion_ = false;
     // Decimal keys of up to 4 components: base_ and widths_ copied here, so
     // that a key read touches the packed record only (each of those small
