@@ -42,6 +42,7 @@ add_library(hsfanim_check STATIC
   src/check/rules_sensors.cpp
   src/check/rules_limits.cpp
   src/check/player_counts.cpp
+  src/check/streamed_keys.cpp
   src/check/rules_hoops.cpp)
 add_library(hsfanim::check ALIAS hsfanim_check)
 target_include_directories(hsfanim_check PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

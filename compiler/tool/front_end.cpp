@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "hsfanim/check/resolve.h"
+#include "hsfanim/check/streamed_keys.h"
 #include "hsfanim/lower/lower.h"
 #include "parallel.h"
 
@@ -111,8 +112,20 @@ void prepare_heap(const std::vector<std::string>& files) {
 
 std::optional<model::Document> lint_file(const std::string& path, const FrontEnd& front, FileResult& r) {
     try {
-        auto doc = model::load_file(path, front.load, r.sink, &r.io_error);
-        if (doc) (void)check::check(*doc, front.check, r.sink);
+        if (!front.stream_keys || front.check.hoops) {
+            auto doc = model::load_file(path, front.load, r.sink, &r.io_error);
+            if (doc) (void)check::check(*doc, front.check, r.sink);
+            return doc;
+        }
+        // The model of a large file is mostly its keys: judged and freed one
+        // interpolator at a time, lint holds little more than the file.
+        check::StreamedKeys streamed;
+        model::LoadOptions load = front.load;
+        load.key_consumer = &streamed;
+        check::CheckOptions options = front.check;
+        options.streamed = &streamed;
+        auto doc = model::load_file(path, load, r.sink, &r.io_error);
+        if (doc) (void)check::check(*doc, options, r.sink);
         return doc;
     } catch (const std::exception& e) {
         r.sink.report(diag::Code::INTERNAL_ERROR, {}, {e.what()});

@@ -25,6 +25,10 @@ struct FrontEnd {
     model::LoadOptions load;
     check::CheckOptions check;
     bool quiet = false;
+    // lint_file judges keys as they are read and frees them (check::StreamedKeys),
+    // unless check.hoops: a command that only reports sets it (lint). The
+    // document lint_file returns then lacks those keys.
+    bool stream_keys = false;
 };
 
 /// The front-end options; `jobs_help` is --jobs's help text (a literal).

@@ -48,6 +48,7 @@ int run_lint(int argc, char** argv) {
     if (o.positional().empty()) return usage_error("lint", "no input files");
     FrontEnd front;
     if (auto status = start_front_end("lint", o, report, front)) return *status;
+    front.stream_keys = true;  // lint keeps no model: keys are judged as they are read
 
     const std::vector<std::string> files = expand_inputs(o.positional(), ".xml");
     prepare_heap(files);

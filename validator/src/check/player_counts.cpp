@@ -98,7 +98,7 @@ std::vector<CountExcess> player_count_excesses(const model::Document& doc, const
         if (keys == nullptr) continue;
         channels.add(keys->node->interpolators.size(), *a.node);
         for (const model::Interpolator& ip : keys->node->interpolators) {
-            if (ip.kind == model::InterpKind::seg_switch) switch_keys.add(ip.keys.size(), *a.node);
+            if (ip.kind == model::InterpKind::seg_switch) switch_keys.add(ip.key_count(), *a.node);
         }
     }
     for (const model::TargetObject& t : root.target_objects) {

@@ -44,7 +44,7 @@ const model::Animation* body(const Context& ctx, const ResolvedAnimation& a) {
 
 // The first Timeline, when it has ticks (T1 and T2 judge the others).
 const model::Timeline* timeline(const model::Animation* b) {
-    if (b == nullptr || b->timelines.empty() || b->timelines[0].entries.empty()) return nullptr;
+    if (b == nullptr || b->timelines.empty() || b->timelines[0].entry_count() == 0) return nullptr;
     return &b->timelines[0];
 }
 
@@ -74,7 +74,7 @@ void check_target(const Context& ctx, const ResolvedAnimation& a) {
 
 // A2
 void check_loop(const Context& ctx, const ResolvedAnimation& a, const model::Timeline& t) {
-    if (t.entries.back().tick != 0 || !loops(a)) return;
+    if (t.tick_at(t.entry_count() - 1) != 0 || !loops(a)) return;
     const bool by_loop = a.loop.value > 0;
     const Inherited<std::int64_t>& why = by_loop ? a.loop : a.rloop;
     auto r =
@@ -118,8 +118,8 @@ void check_accel_decel(const Context& ctx, const ResolvedAnimation& a, const mod
     const std::int64_t accel = a.accel_time.value;
     const std::int64_t decel = a.decel_time.value;
     if (accel < 0 || decel < 0 || (accel == 0 && decel == 0)) return;  // TIME_NEGATIVE
-    const std::int64_t first = t.entries.front().tick;
-    const std::int64_t last = t.entries.back().tick;
+    const std::int64_t first = t.tick_at(0);
+    const std::int64_t last = t.tick_at(t.entry_count() - 1);
     // Negative or unordered ticks have their own diagnostics (T2) and no meaningful length;
     // skipping them also keeps the subtraction below from overflowing.
     if (first < 0 || last < first) return;
@@ -153,7 +153,7 @@ void check_accel_decel(const Context& ctx, const ResolvedAnimation& a, const mod
 void check_current_tick(const Context& ctx, const ResolvedAnimation& a, const model::Timeline& t) {
     if (a.is_instance() || a.current_tick.from < 0) return;
     if (loops(a)) return;  // a looping animation wraps CurrentTick into its Timeline
-    const std::int64_t last = t.entries.back().tick;
+    const std::int64_t last = t.tick_at(t.entry_count() - 1);
     if (a.current_tick.value <= last) return;
     const bool here = written_here(a.current_tick, a, ctx);
     auto r = ctx.report(Code::CURRENT_TICK_RANGE, here ? a.current_tick.at : a.node->at,

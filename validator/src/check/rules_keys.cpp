@@ -55,6 +55,7 @@
 
 #include "hsfanim/check/interpolator_traits.h"
 #include "hsfanim/check/limits.h"
+#include "hsfanim/check/streamed_keys.h"
 #include "rules.h"
 
 namespace hsfanim::check {
@@ -64,6 +65,13 @@ using diag::Code;
 using model::InterpKind;
 using model::Modifiers;
 using model::ModKind;
+
+// Every finding of these rules goes through here: to the sink, or, while
+// StreamedKeys judges keys as the document is read, to its record.
+void emit(const Context& ctx, Code code, model::Offset at, std::vector<std::string> args,
+          const std::string& path) {
+    ctx.emit({code, at, std::move(args), path});
+}
 
 // ---- modifier applicability (K3) --------------------------------------------------------
 
@@ -117,7 +125,7 @@ void check_modifiers(const Context& ctx, const Modifiers& m, ModSet accepted,
     for (std::uint8_t i = 0; i < m.token_count; ++i) {
         const Modifiers::Token& token = m.tokens[i];
         if ((accepted & mod_bit(token.kind)) != 0) continue;
-        ctx.report(Code::MODIFIER_NOT_APPLICABLE, token.at, {written_name(ctx, token), what}, path);
+        emit(ctx, Code::MODIFIER_NOT_APPLICABLE, token.at, {written_name(ctx, token), what}, path);
     }
 }
 
@@ -128,7 +136,7 @@ bool check_arity(const Context& ctx, const model::Interpolator& ip, const model:
     const InterpolatorTraits& a = traits(ip.kind);
     if (a.numbers == 0) {
         if (!key.has_text || key.count != 0) {
-            ctx.report(Code::KEY_STRING_EXPECTED, key.at,
+            emit(ctx, Code::KEY_STRING_EXPECTED, key.at,
                        {interpolator_label(ip), item_text(ctx, key)}, ip.path);
         }
         return false;
@@ -140,7 +148,7 @@ bool check_arity(const Context& ctx, const model::Interpolator& ip, const model:
     if (key.has_text) noun += " and a string";
     std::string expected = a.expected;
     if (a.hold_may_be_empty && hold) expected += ", or none after '*'";
-    ctx.report(Code::KEY_ARITY, key.at,
+    emit(ctx, Code::KEY_ARITY, key.at,
                {interpolator_label(ip), std::to_string(key.count), noun, expected}, ip.path);
     return false;
 }
@@ -152,14 +160,14 @@ std::string compact(double v) { return fmt::format("{:g}", v); }
 void check_quaternion(const Context& ctx, const double* q, model::Offset at,
                       const std::string& path) {
     if (zero_length(q, 4)) {
-        ctx.report(Code::KEY_QUAT_ZERO, at, {}, path);
+        emit(ctx, Code::KEY_QUAT_ZERO, at, {}, path);
         return;
     }
     const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     // 0.01 accepts the six decimals HOOPS writes (0.707107) and hand-typed
     // values such as 0.7071, while catching swapped or mistyped components.
     if (std::fabs(len - 1) > 0.01) {
-        ctx.report(Code::KEY_QUAT_NOT_UNIT, at, {fmt::format("{:.4g}", len)}, path);
+        emit(ctx, Code::KEY_QUAT_NOT_UNIT, at, {fmt::format("{:.4g}", len)}, path);
     }
 }
 
@@ -170,7 +178,7 @@ void check_magnitudes(const Context& ctx, const model::Interpolator& ip, const m
     const double* v = ip.numbers.data() + key.first;
     for (std::size_t i = 0; i < key.count; ++i) {
         if (key_value_in_range(v[i])) continue;
-        ctx.report(Code::NUMBER_INVALID, key.at, {number_text(v[i]), kKeyValueRange}, ip.path);
+        emit(ctx, Code::NUMBER_INVALID, key.at, {number_text(v[i]), kKeyValueRange}, ip.path);
         return;
     }
 }
@@ -182,7 +190,7 @@ void check_tcb(const Context& ctx, const Modifiers& m, const std::string& path) 
         if (m.tokens[i].kind != ModKind::tcb) continue;
         for (const double p : {m.tension, m.continuity, m.bias}) {
             if (tcb_in_range(p)) continue;
-            ctx.report(Code::NUMBER_INVALID, m.tokens[i].at, {number_text(p), kTcbRange}, path);
+            emit(ctx, Code::NUMBER_INVALID, m.tokens[i].at, {number_text(p), kTcbRange}, path);
             return;
         }
         return;
@@ -194,7 +202,7 @@ void check_vector(const Context& ctx, const model::Attr<model::Vec3>& attr, cons
     if (!attr.value) return;
     for (const double v : *attr.value) {
         if (key_value_in_range(v)) continue;
-        ctx.report(Code::NUMBER_INVALID, attr.value_at, {number_text(v), kKeyValueRange}, path);
+        emit(ctx, Code::NUMBER_INVALID, attr.value_at, {number_text(v), kKeyValueRange}, path);
         return;
     }
 }
@@ -207,7 +215,7 @@ void check_values(const Context& ctx, const model::Interpolator& ip, const model
         case InterpKind::color:
             for (std::size_t i = 0; i < 3; ++i) {
                 if (v[i] < 0 || v[i] > 1) {
-                    ctx.report(Code::KEY_COLOR_RANGE, key.at, {compact(v[i])}, ip.path);
+                    emit(ctx, Code::KEY_COLOR_RANGE, key.at, {compact(v[i])}, ip.path);
                 }
             }
             break;
@@ -218,7 +226,7 @@ void check_values(const Context& ctx, const model::Interpolator& ip, const model
                  {std::size_t{3}, std::size_t{7}, std::size_t{11}, std::size_t{15}}) {
                 const double expected = i == 15 ? 1.0 : 0.0;
                 if (std::fabs(v[i] - expected) > tolerance) {
-                    ctx.report(Code::KEY_MATRIX_NOT_AFFINE, key.at,
+                    emit(ctx, Code::KEY_MATRIX_NOT_AFFINE, key.at,
                                {std::to_string(i), compact(v[i]), compact(expected)}, ip.path);
                 }
             }
@@ -244,50 +252,68 @@ bool is_zero(const model::Vec3& v) { return zero_length(v.data(), v.size()); }
 
 void check_interpolator(const Context& ctx, const model::Interpolator& ip) {
     const std::string element = model::element_name(ip.kind);
-    const std::string key_what = article(element) + element + " key";
-    const ModSet key_mods = traits(ip.kind).key_modifiers;
 
     check_modifiers(ctx, ip.modifiers, traits(ip.kind).default_modifiers,
                     std::string("the Modifiers of ") + article(element) + element,
                     ip.path + "/@Modifiers");
     check_tcb(ctx, ip.modifiers, ip.path + "/@Modifiers");
     if (ip.kind == InterpKind::axis_rot && ip.modifiers.axis && is_zero(*ip.modifiers.axis)) {
-        ctx.report(Code::AXIS_ZERO, ip.modifiers_attr.value_at, {}, ip.path + "/@Modifiers");
+        emit(ctx, Code::AXIS_ZERO, ip.modifiers_attr.value_at, {}, ip.path + "/@Modifiers");
     }
     if (ip.kind == InterpKind::pos && ip.direction.value && is_zero(*ip.direction.value)) {
-        ctx.report(Code::DIRECTION_ZERO, ip.direction.value_at, {}, ip.path + "/@Direction");
+        emit(ctx, Code::DIRECTION_ZERO, ip.direction.value_at, {}, ip.path + "/@Direction");
     }
     if (ip.kind == InterpKind::trail && ip.weight.value &&
         (*ip.weight.value < kMinWeight || *ip.weight.value > kMaxWeight)) {
-        ctx.report(Code::NUMBER_INVALID, ip.weight.value_at, {ip.weight.text, "; Weight must fit in 32 bits"},
+        emit(ctx, Code::NUMBER_INVALID, ip.weight.value_at, {ip.weight.text, "; Weight must fit in 32 bits"},
                    ip.path + "/@Weight");
     }
 
-    for (const model::Key& key : ip.keys) {
-        // A key the parser refused has partial values; judging them would repeat its error.
-        if (!key.refused) {
-            if (check_arity(ctx, ip, key)) check_values(ctx, ip, key);
-            if (ip.kind == InterpKind::instance_create && key.has_text && key.count == 0 &&
-                !three_fields(ip.text_of(key))) {
-                ctx.report(Code::KEY_INSTANCE_FIELDS, key.at, {std::string(ip.text_of(key))}, ip.path);
-            }
-        }
-        check_modifiers(ctx, ip.modifiers_of(key), key_mods, key_what, ip.path);
-        check_tcb(ctx, ip.modifiers_of(key), ip.path);
+    const StreamedKeys::Judged* judged = ctx.options.streamed != nullptr ? ctx.options.streamed->find(ip) : nullptr;
+    if (judged == nullptr) {
+        check_key_items(ctx, ip);
+        return;
     }
+    ctx.replay(judged->findings);
 }
 
 void check_timeline(const Context& ctx, const model::Timeline& t) {
     check_modifiers(ctx, t.modifiers, kTimelineModifiers, "the Modifiers of a Timeline",
                     t.path + "/@Modifiers");
     check_tcb(ctx, t.modifiers, t.path + "/@Modifiers");
+    if (t.dropped_entries == 0) {
+        check_entry_modifiers(ctx, t);
+    } else if (const auto* judged = ctx.options.streamed->find(t)) {
+        ctx.replay(judged->modifiers);
+    }
+}
+
+}  // namespace
+
+void check_entry_modifiers(const Context& ctx, const model::Timeline& t) {
     for (const model::TimelineEntry& e : t.entries) {
         check_modifiers(ctx, t.modifiers_of(e), kTimelineModifiers, "a Timeline entry", t.path);
         check_tcb(ctx, t.modifiers_of(e), t.path);
     }
 }
 
-}  // namespace
+void check_key_items(const Context& ctx, const model::Interpolator& ip) {
+    const std::string element = model::element_name(ip.kind);
+    const std::string key_what = article(element) + element + " key";
+    const ModSet key_mods = traits(ip.kind).key_modifiers;
+    for (const model::Key& key : ip.keys) {
+        // A key the parser refused has partial values; judging them would repeat its error.
+        if (!key.refused) {
+            if (check_arity(ctx, ip, key)) check_values(ctx, ip, key);
+            if (ip.kind == InterpKind::instance_create && key.has_text && key.count == 0 &&
+                !three_fields(ip.text_of(key))) {
+                emit(ctx, Code::KEY_INSTANCE_FIELDS, key.at, {std::string(ip.text_of(key))}, ip.path);
+            }
+        }
+        check_modifiers(ctx, ip.modifiers_of(key), key_mods, key_what, ip.path);
+        check_tcb(ctx, ip.modifiers_of(key), ip.path);
+    }
+}
 
 void check_keys(const Context& ctx) {
     for (const ResolvedAnimation& a : ctx.resolved.animations) {

@@ -3,50 +3,56 @@
 #include <cstdint>
 
 #include "hsfanim/check/limits.h"
+#include "hsfanim/check/streamed_keys.h"
 #include "rules.h"
 
 namespace hsfanim::check {
-namespace {
 
 using diag::Code;
 
 void check_ticks(const Context& ctx, const model::Timeline& t) {
     if (t.entries.empty()) {
-        ctx.report(Code::TIMELINE_EMPTY, t.at, {}, t.path);
+        ctx.emit({Code::TIMELINE_EMPTY, t.at, {}, t.path});
         return;
     }
     const model::TimelineEntry* prev = nullptr;
     for (const model::TimelineEntry& e : t.entries) {
         if (e.tick < 0) {
-            ctx.report(Code::TICK_NEGATIVE, e.at, {std::to_string(e.tick)}, t.path);
+            ctx.emit({Code::TICK_NEGATIVE, e.at, {std::to_string(e.tick)}, t.path});
         } else if (e.tick > kMaxTime) {
-            ctx.report(Code::TICK_RANGE, e.at, {std::to_string(e.tick), std::to_string(kMaxTime)}, t.path);
+            ctx.emit({Code::TICK_RANGE, e.at, {std::to_string(e.tick), std::to_string(kMaxTime)}, t.path});
         }
         if (prev != nullptr && e.tick <= prev->tick) {
-            ctx.report(Code::TICK_NOT_INCREASING, e.at, {std::to_string(e.tick), std::to_string(prev->tick)},
-                       t.path)
-                .note(ctx.at(prev->at), "previous tick here");
+            ctx.emit({Code::TICK_NOT_INCREASING, e.at, {std::to_string(e.tick), std::to_string(prev->tick)},
+                      t.path, true, prev->at, "previous tick here"});
         }
         prev = &e;
     }
 }
 
+namespace {
+
 // "tick 30 is" / "ticks 20 and 30 are" / "ticks 20, 30 and 40 are" / "the last 7 ticks are".
-std::string list_phrase(const std::vector<std::string>& items, const char* one, const char* many,
-                        const char* is, const char* are) {
+// `item(i)` names the i-th of `count`; with more than Timeline::kept_tail it is not asked.
+template <class Item>
+std::string list_phrase(std::size_t count, Item&& item, const char* one, const char* many, const char* is,
+                        const char* are) {
+    static_assert(model::Timeline::kept_tail == 4, "the phrase lists at most the ticks a Timeline keeps");
     std::string s;
-    if (items.size() > 4) return std::string("the last ") + std::to_string(items.size()) + " " + many + " " + are;
-    s = items.size() == 1 ? one : many;
-    for (std::size_t i = 0; i < items.size(); ++i) {
-        s += i == 0 ? " " : (i + 1 == items.size() ? " and " : ", ");
-        s += items[i];
+    if (count > model::Timeline::kept_tail) {
+        return std::string("the last ") + std::to_string(count) + " " + many + " " + are;
     }
-    return s + " " + (items.size() == 1 ? is : are);
+    s = count == 1 ? one : many;
+    for (std::size_t i = 0; i < count; ++i) {
+        s += i == 0 ? " " : (i + 1 == count ? " and " : ", ");
+        s += item(i);
+    }
+    return s + " " + (count == 1 ? is : are);
 }
 
 void check_counts(const Context& ctx, const model::Timeline& t, const model::Interpolator& ip) {
-    const std::size_t n = t.entries.size();
-    const std::size_t m = ip.keys.size();
+    const std::size_t n = t.entry_count();
+    const std::size_t m = ip.key_count();
     const std::string label = interpolator_label(ip);
     if (m == 0) {
         ctx.report(Code::INTERPOLATOR_EMPTY, ip.at, {label}, ip.path);
@@ -54,10 +60,9 @@ void check_counts(const Context& ctx, const model::Timeline& t, const model::Int
     }
     if (n == 0 || t.malformed || ip.malformed) return;  // counting would repeat an earlier error
     if (m < n) {
-        std::vector<std::string> unused;
-        for (std::size_t i = m; i < n; ++i) unused.push_back(std::to_string(t.entries[i].tick));
+        const auto unused = [&](std::size_t i) { return std::to_string(t.tick_at(m + i)); };
         ctx.report(Code::TIMELINE_UNUSED, ip.at,
-                   {label, std::to_string(m), std::to_string(n), list_phrase(unused, "tick", "ticks", "is", "are")},
+                   {label, std::to_string(m), std::to_string(n), list_phrase(n - m, unused, "tick", "ticks", "is", "are")},
                    ip.path);
     } else if (m > n && m % n != 0) {
         ctx.report(Code::KEYS_NOT_MULTIPLE, ip.at, {label, std::to_string(m), std::to_string(n)}, ip.path)
@@ -66,11 +71,13 @@ void check_counts(const Context& ctx, const model::Timeline& t, const model::Int
         // Keyframe j sits at position j/k; those with j > k(n-1) lie past the last tick.
         const std::size_t k = m / n;
         const std::size_t first_past = k * (n - 1) + 1;
-        std::vector<std::string> keys;
-        for (std::size_t j = first_past; j < m; ++j) keys.push_back(std::to_string(j + 1));
-        ctx.report(Code::KEYS_PAST_END, ip.keys[first_past].at,
-                   {label, std::to_string(m), std::to_string(n), list_phrase(keys, "key", "keys", "lies", "lie"),
-                    std::to_string(t.entries.back().tick)},
+        const auto keys = [&](std::size_t i) { return std::to_string(first_past + i + 1); };
+        // Keys judged while reading are gone; StreamedKeys kept this one's offset.
+        const model::Offset at =
+            ip.dropped_keys == 0 ? ip.keys[first_past].at : ctx.options.streamed->key_at(ip, first_past);
+        ctx.report(Code::KEYS_PAST_END, at,
+                   {label, std::to_string(m), std::to_string(n),
+                    list_phrase(m - first_past, keys, "key", "keys", "lies", "lie"), std::to_string(t.tick_at(n - 1))},
                    ip.path);
     }
 }
@@ -93,7 +100,13 @@ void check_timing(const Context& ctx) {
                        node.timelines[i].path)
                 .note(ctx.at(node.timelines[0].at), "first Timeline here");
         }
-        for (const model::Timeline& t : node.timelines) check_ticks(ctx, t);
+        for (const model::Timeline& t : node.timelines) {
+            if (t.dropped_entries == 0) {
+                check_ticks(ctx, t);
+            } else if (const auto* judged = ctx.options.streamed->find(t)) {
+                ctx.replay(judged->ticks);  // judged as it was read (StreamedKeys)
+            }
+        }
         for (const model::Interpolator& ip : node.interpolators) check_counts(ctx, node.timelines[0], ip);
     }
 }

@@ -1,5 +1,8 @@
 #include "hsfanim/model/document.h"
 
+#include <cassert>
+#include <cstddef>
+
 namespace hsfanim::model {
 
 const char* element_name(InterpKind kind) {
@@ -29,6 +32,25 @@ const Modifiers& Timeline::modifiers_of(const TimelineEntry& entry) const {
     return entry.extra < entry_modifiers.size() ? entry_modifiers[entry.extra] : kNoModifiers;
 }
 
+std::int64_t Timeline::tick_at(std::size_t i) const {
+    if (dropped_entries == 0 || i == 0) return entries[i].tick;
+    assert(i > dropped_entries);
+    return entries[i - dropped_entries].tick;
+}
+
+void Timeline::drop_entries() {
+    if (entries.size() <= 1 + kept_tail) return;
+    const std::size_t drop = entries.size() - 1 - kept_tail;
+    std::vector<TimelineEntry> kept;
+    kept.reserve(1 + kept_tail);
+    kept.push_back(entries.front());
+    kept.insert(kept.end(), entries.end() - static_cast<std::ptrdiff_t>(kept_tail), entries.end());
+    for (TimelineEntry& e : kept) e.extra = TimelineEntry::no_extra;  // their modifiers go too
+    entries.swap(kept);
+    std::vector<Modifiers>().swap(entry_modifiers);
+    dropped_entries += drop;
+}
+
 const Modifiers& Interpolator::modifiers_of(const Key& key) const {
     return key.extra < key_extras.size() ? key_extras[key.extra].modifiers : kNoModifiers;
 }
@@ -36,6 +58,14 @@ const Modifiers& Interpolator::modifiers_of(const Key& key) const {
 std::string_view Interpolator::text_of(const Key& key) const {
     return key.has_text && key.extra < key_extras.size() ? std::string_view(key_extras[key.extra].text)
                                                          : std::string_view();
+}
+
+void Interpolator::drop_keys() {
+    dropped_keys += keys.size();
+    // Swapped with empty vectors, not cleared: clear() would keep the storage.
+    std::vector<Key>().swap(keys);
+    std::vector<double>().swap(numbers);
+    std::vector<KeyExtra>().swap(key_extras);
 }
 
 Offset Interpolator::text_at_of(const Key& key) const {

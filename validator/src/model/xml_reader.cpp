@@ -700,16 +700,26 @@ void Reader::end() {
         content_end = e > f.content_at ? e - 1 : f.content_at;
     }
     const std::size_t errors_before = sink_.errors();
+    // The consumer gets the parent frame's node, the Animation (allowed_in),
+    // which stays where it is until it ends.
     if (f.elem == Elem::timeline) {
         auto* t = static_cast<Timeline*>(f.node);
         t->content_at = f.content_at;
         items_.timeline(f.content_at, content_end, f.path, *t);
         t->malformed = sink_.errors() > errors_before;
+        if (options_.key_consumer != nullptr &&
+            options_.key_consumer->take(doc_, *static_cast<const Animation*>(stack_.back().node), *t)) {
+            t->drop_entries();
+        }
     } else {
         auto* ip = static_cast<Interpolator*>(f.node);
         ip->content_at = f.content_at;
         items_.keys(f.content_at, content_end, f.path, *ip);
         ip->malformed = sink_.errors() > errors_before;
+        if (options_.key_consumer != nullptr &&
+            options_.key_consumer->take(doc_, *static_cast<const Animation*>(stack_.back().node), *ip)) {
+            ip->drop_keys();
+        }
     }
 }
 

@@ -72,8 +72,14 @@
 
 namespace hsfanim::check {
 
+class StreamedKeys;
+
 struct CheckOptions {
     bool hoops = false;  // also report HOOPS portability warnings
+    // The key rules' findings for the interpolators whose keys were judged,
+    // and dropped, while the document was read (hsfanim/check/streamed_keys.h);
+    // null when every key is in the model. Not with `hoops`.
+    const StreamedKeys* streamed = nullptr;
 };
 
 /// Runs every rule over `doc`, reporting to `sink`. Returns true when no

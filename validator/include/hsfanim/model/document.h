@@ -113,9 +113,24 @@ struct Timeline : Node {
     std::vector<Modifiers> entry_modifiers;
     Offset content_at = 0;             // first byte after the start tag
     bool malformed = false;            // the item parser reported an error in the content
+    // How many entries drop_entries() freed (a KeyConsumer judged them while
+    // the document was read, load.h); 0 otherwise.
+    std::size_t dropped_entries = 0;
+
+    /// Entries drop_entries() keeps at the end: what the timing rules name
+    /// of a Timeline's last ticks (T3 lists at most this many).
+    static constexpr std::size_t kept_tail = 4;
 
     /// The entry's own modifiers (empty ones when it has none).
     [[nodiscard]] const Modifiers& modifiers_of(const TimelineEntry& entry) const;
+    /// How many entries the element holds, kept or dropped.
+    [[nodiscard]] std::size_t entry_count() const { return entries.size() + dropped_entries; }
+    /// The tick of entry `i` < entry_count(). After drop_entries(), only the
+    /// first entry and the last kept_tail ones remain to ask for.
+    [[nodiscard]] std::int64_t tick_at(std::size_t i) const;
+    /// Frees every entry but the first and the last kept_tail, and every
+    /// entry's modifiers, counting what it freed in dropped_entries.
+    void drop_entries();
 };
 
 /// What few keyframe items have: modifiers of their own, or a string payload
@@ -173,8 +188,16 @@ struct Interpolator : Node {
     std::vector<Key> keys;
     std::vector<double> numbers;
     std::vector<KeyExtra> key_extras;
+    // How many keys drop_keys() freed: those of an interpolator whose keys a
+    // KeyConsumer judged while the document was read (load.h). 0 otherwise.
+    std::size_t dropped_keys = 0;
     Offset content_at = 0;
     bool malformed = false;  // the item parser reported an error in the content
+
+    /// How many keys the element holds, kept or dropped.
+    [[nodiscard]] std::size_t key_count() const { return keys.size() + dropped_keys; }
+    /// Frees keys, numbers and key_extras, counting the keys in dropped_keys.
+    void drop_keys();
 
     /// The key's own modifiers (empty ones when it has none).
     [[nodiscard]] const Modifiers& modifiers_of(const Key& key) const;

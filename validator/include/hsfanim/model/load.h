@@ -17,6 +17,29 @@
 
 namespace hsfanim::model {
 
+/// Takes the keys of each interpolator and the ticks of each Timeline as
+/// its element ends, so that a reader of a large document need not hold all
+/// of them at once (lint: the rules judge them there, check::StreamedKeys).
+/// Every other user of the model (the compiler, decompile, migrate) loads
+/// with none and keeps them.
+class KeyConsumer {
+public:
+    /// Called once per interpolator element, in document order, as it ends:
+    /// `ip` is bound and parsed (keys, numbers, extras, `malformed`), `owner`
+    /// is the Animation holding it, with its attributes and the Timelines
+    /// written before `ip` (those after it come later), and `doc` is the
+    /// document read so far (its source complete). Returns true when the
+    /// reader may free ip's keys (Interpolator::drop_keys), false to keep
+    /// them in the model. May throw (bad_alloc): the load then throws it.
+    virtual bool take(const Document& doc, const Animation& owner, const Interpolator& ip) = 0;
+    /// The same for a Timeline element: true lets the reader free all but
+    /// its first and last entries (Timeline::drop_entries).
+    virtual bool take(const Document& doc, const Animation& owner, const Timeline& t) = 0;
+
+protected:
+    ~KeyConsumer() = default;
+};
+
 struct LoadOptions {
     std::size_t max_file_size = std::size_t{256} << 20;  // LIMIT_FILE_SIZE above this
     unsigned max_depth = 64;                              // LIMIT_DEPTH above this
@@ -24,6 +47,8 @@ struct LoadOptions {
     // An XSD text to use instead of the embedded one (experiments, tests of
     // the schema-failure path). Empty: the embedded schema.
     std::string schema_override;
+    // Given each interpolator's keys as its element ends; null: none, every key is kept.
+    KeyConsumer* key_consumer = nullptr;
 };
 
 /// Prepares libxml2 and compiles the schema. Call once from the main thread
