@@ -3,7 +3,8 @@
 // bytes, as `xmllint --stream --noout --schema schema/hsfanim.xsd` runs it
 // (an xmlTextReader validating against the XSD, read to the end).
 //   - lint/LABEL: model::load (well-formedness, the XSD and the model in one
-//     pass) then check::check, what `hsfanim lint` does per file.
+//     pass, the keys judged and freed as they are read: check::StreamedKeys)
+//     then check::check, what `hsfanim lint` does per file.
 //   - compile/LABEL: the same, then check::resolve and lower::lower, what
 //     `hsfanim compile` does per file, short of writing it.
 //   - lint_peer_xmlreader/LABEL: the peer.
@@ -23,6 +24,7 @@
 #include "failure.h"
 #include "hsfanim/check/check.h"
 #include "hsfanim/check/resolve.h"
+#include "hsfanim/check/streamed_keys.h"
 #include "hsfanim/diag/sink.h"
 #include "hsfanim/lower/lower.h"
 #include "hsfanim/model/load.h"
@@ -42,12 +44,17 @@ void finish(benchmark::State& state, std::size_t bytes) {
     state.counters["file_bytes"] = static_cast<double>(bytes);
 }
 
-// What lint does per file: the document, when it lints without an error;
-// otherwise fails the benchmark.
+// What lint does per file (with `streamed`, as `hsfanim lint` does; without,
+// as compile does): the document, when it lints without an error; otherwise
+// fails the benchmark.
 std::optional<model::Document> lint_clean(benchmark::State& state, const std::string& text, const std::string& path,
-                                          diag::DiagnosticSink& sink) {
-    auto doc = model::load(text, path, model::LoadOptions{}, sink);
-    if (!doc || !check::check(*doc, check::CheckOptions{}, sink) || sink.has_errors()) {
+                                          diag::DiagnosticSink& sink, check::StreamedKeys* streamed = nullptr) {
+    model::LoadOptions load;
+    load.key_consumer = streamed;
+    check::CheckOptions options;
+    options.streamed = streamed;
+    auto doc = model::load(text, path, load, sink);
+    if (!doc || !check::check(*doc, options, sink) || sink.has_errors()) {
         fail(state, "the input does not lint clean");
         return std::nullopt;
     }
@@ -58,7 +65,8 @@ void lint(benchmark::State& state, const std::string& path) {
     const std::string text = read_text(path);
     for (auto _ : state) {
         diag::DiagnosticSink sink;
-        auto doc = lint_clean(state, text, path, sink);
+        check::StreamedKeys streamed;
+        auto doc = lint_clean(state, text, path, sink, &streamed);
         if (!doc) break;
         benchmark::DoNotOptimize(doc);
     }

@@ -188,18 +188,25 @@ TEST_CASE("streamed keys: findings come back in the order the rules found them")
     }
 }
 
-TEST_CASE("streamed keys: drop_keys frees the keys and counts them") {
+TEST_CASE("streamed keys: drop_keys gives the keys' storage away and counts them") {
     model::Interpolator ip;
     ip.keys.resize(3);
     ip.numbers.resize(9);
     ip.key_extras.resize(1);
     CHECK(ip.key_count() == 3);
-    ip.drop_keys();
+    model::Interpolator storage;
+    storage.keys.resize(1);
+    ip.drop_keys(storage);
     CHECK(ip.keys.capacity() == 0);
     CHECK(ip.numbers.capacity() == 0);
     CHECK(ip.key_extras.capacity() == 0);
     CHECK(ip.dropped_keys == 3);
     CHECK(ip.key_count() == 3);
+    // The storage keeps the room, and nothing in it.
+    CHECK(storage.keys.empty());
+    CHECK(storage.keys.capacity() >= 3);
+    CHECK(storage.numbers.capacity() >= 9);
+    CHECK(storage.key_extras.empty());
 }
 
 TEST_CASE("streamed keys: a Timeline keeps its first and last ticks") {

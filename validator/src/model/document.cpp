@@ -60,12 +60,17 @@ std::string_view Interpolator::text_of(const Key& key) const {
                                                          : std::string_view();
 }
 
-void Interpolator::drop_keys() {
+void Interpolator::drop_keys(Interpolator& storage) {
     dropped_keys += keys.size();
-    // Swapped with empty vectors, not cleared: clear() would keep the storage.
-    std::vector<Key>().swap(keys);
-    std::vector<double>().swap(numbers);
-    std::vector<KeyExtra>().swap(key_extras);
+    storage.keys = std::move(keys);
+    storage.numbers = std::move(numbers);
+    storage.key_extras = std::move(key_extras);
+    keys = {};
+    numbers = {};
+    key_extras = {};
+    storage.keys.clear();
+    storage.numbers.clear();
+    storage.key_extras.clear();
 }
 
 Offset Interpolator::text_at_of(const Key& key) const {

@@ -258,6 +258,16 @@ void assign(Attr<std::vector<std::int64_t>>& a, const RawAttr& r) {
     a.value = std::move(out);
 }
 
+// Leaves `v`'s items in a vector of their exact size and gives its storage,
+// emptied, to `storage`.
+template <class T>
+void keep_exact(std::vector<T>& v, std::vector<T>& storage) {
+    std::vector<T> exact(std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
+    v.swap(exact);
+    storage = std::move(exact);
+    storage.clear();
+}
+
 // Attribute binding per element: true when the attribute is known.
 bool bind(Animdef& x, std::string_view n, const RawAttr& r) {
     if (n == "Name") return assign(x.name, r), true;
@@ -455,6 +465,7 @@ private:
     const LoadOptions& options_;
     diag::DiagnosticSink& sink_;
     ItemParser items_;
+    Interpolator key_storage_;  // with a KeyConsumer: where the keys it takes are parsed (end())
     xmlParserCtxtPtr ctxt_ = nullptr;
     Document doc_;
     std::vector<Frame> stack_;
@@ -714,12 +725,26 @@ void Reader::end() {
     } else {
         auto* ip = static_cast<Interpolator*>(f.node);
         ip->content_at = f.content_at;
+        if (options_.key_consumer == nullptr) {
+            items_.keys(f.content_at, content_end, f.path, *ip);
+            ip->malformed = sink_.errors() > errors_before;
+            return;
+        }
+        // Keys the consumer takes are parsed into storage reused from element to element:
+        // allocating each element's afresh, and touching new pages for it, was a fifth of
+        // lint's time (perf). What stays in the model is copied out at its exact size.
+        ip->keys.swap(key_storage_.keys);  // ip's are empty, key_storage_'s empty with room
+        ip->numbers.swap(key_storage_.numbers);
+        ip->key_extras.swap(key_storage_.key_extras);
         items_.keys(f.content_at, content_end, f.path, *ip);
         ip->malformed = sink_.errors() > errors_before;
-        if (options_.key_consumer != nullptr &&
-            options_.key_consumer->take(doc_, *static_cast<const Animation*>(stack_.back().node), *ip)) {
-            ip->drop_keys();
+        if (options_.key_consumer->take(doc_, *static_cast<const Animation*>(stack_.back().node), *ip)) {
+            ip->drop_keys(key_storage_);
+            return;
         }
+        keep_exact(ip->keys, key_storage_.keys);
+        keep_exact(ip->numbers, key_storage_.numbers);
+        keep_exact(ip->key_extras, key_storage_.key_extras);
     }
 }
 

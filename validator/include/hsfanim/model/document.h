@@ -188,7 +188,7 @@ struct Interpolator : Node {
     std::vector<Key> keys;
     std::vector<double> numbers;
     std::vector<KeyExtra> key_extras;
-    // How many keys drop_keys() freed: those of an interpolator whose keys a
+    // How many keys drop_keys() took away: those of an interpolator whose keys a
     // KeyConsumer judged while the document was read (load.h). 0 otherwise.
     std::size_t dropped_keys = 0;
     Offset content_at = 0;
@@ -196,8 +196,10 @@ struct Interpolator : Node {
 
     /// How many keys the element holds, kept or dropped.
     [[nodiscard]] std::size_t key_count() const { return keys.size() + dropped_keys; }
-    /// Frees keys, numbers and key_extras, counting the keys in dropped_keys.
-    void drop_keys();
+    /// Counts the keys in dropped_keys and moves keys, numbers and key_extras
+    /// into `storage`, cleared (their capacity kept for the next element),
+    /// leaving these empty and holding no memory.
+    void drop_keys(Interpolator& storage);
 
     /// The key's own modifiers (empty ones when it has none).
     [[nodiscard]] const Modifiers& modifiers_of(const Key& key) const;
