@@ -41,7 +41,8 @@ TEST_CASE("reader: builds the model with exact locations") {
     REQUIRE(doc);
     CHECK(sink.diagnostics().empty());
     const model::Animdef& a = doc->animdef;
-    CHECK(a.name.value == std::optional<std::string>("demo"));
+    CHECK(a.name.present);
+    CHECK(a.name.text == "demo");
     CHECK(a.ticks_per_second.value == std::optional<std::int64_t>(24));
     CHECK(line_col(*doc, a.ticks_per_second.value_at) == "1:38");
 

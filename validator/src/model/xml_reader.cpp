@@ -217,10 +217,7 @@ void fill(Attr<T>& a, const RawAttr& r) {
     a.value_at = r.value_at;
 }
 
-void assign(Attr<std::string>& a, const RawAttr& r) {
-    fill(a, r);
-    a.value = r.value;
-}
+void assign(Attr<std::string>& a, const RawAttr& r) { fill(a, r); }
 
 void assign(Attr<std::int64_t>& a, const RawAttr& r) {
     fill(a, r);

@@ -39,6 +39,17 @@ struct Attr {
     [[nodiscard]] T value_or(T fallback) const { return value ? *value : fallback; }
 };
 
+/// A string attribute's value is its text: no second copy of it. (Most
+/// attributes are strings, and a large document has hundreds of thousands
+/// of elements: the copy was a tenth of lint's memory on markup.)
+template <>
+struct Attr<std::string> {
+    bool present = false;
+    std::string text;
+    Offset name_at = 0;
+    Offset value_at = 0;
+};
+
 using Vec3 = std::array<double, 3>;
 using Quat = std::array<double, 4>;  // x y z w, w last
 
