@@ -92,6 +92,24 @@ Lexed lex_number(std::string_view t) {
     }
     if (i != n) return malformed();
 
+    // Most numbers in a document are short decimals: 15 digits or fewer, no exponent. Their
+    // digits are an integer below 2^53 and their scale a power of ten below 10^22, both exact
+    // doubles, so one division rounds the value correctly, as from_chars does (Clinger's fast
+    // path); from_chars was the largest single cost of linting keys (perf).
+    if (!has_exp && int_digits + frac_digits <= 15) {
+        static constexpr std::array<double, 16> kPow10 = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                                          1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+        std::uint64_t m = 0;
+        for (std::size_t k = int_begin; k < n; ++k) {
+            if (t[k] != '.') m = m * 10 + static_cast<std::uint64_t>(t[k] - '0');
+        }
+        const double v = static_cast<double>(m) / kPow10[frac_digits];
+        r.status = NumStatus::ok;
+        r.value = t.front() == '-' ? -v : v;
+        r.integral = !has_dot;
+        return r;
+    }
+
     std::string_view num = t;
     if (num.front() == '+') num.remove_prefix(1);
     double v = 0;
