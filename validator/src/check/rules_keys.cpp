@@ -136,8 +136,8 @@ bool check_arity(const Context& ctx, const model::Interpolator& ip, const model:
     const InterpolatorTraits& a = traits(ip.kind);
     if (a.numbers == 0) {
         if (!key.has_text || key.count != 0) {
-            emit(ctx, Code::KEY_STRING_EXPECTED, key.at,
-                       {interpolator_label(ip), item_text(ctx, key)}, ip.path);
+            emit(ctx, Code::KEY_STRING_EXPECTED, key.at, {interpolator_label(ip), item_text(ctx, key)},
+                 ip.path);
         }
         return false;
     }
@@ -148,8 +148,8 @@ bool check_arity(const Context& ctx, const model::Interpolator& ip, const model:
     if (key.has_text) noun += " and a string";
     std::string expected = a.expected;
     if (a.hold_may_be_empty && hold) expected += ", or none after '*'";
-    emit(ctx, Code::KEY_ARITY, key.at,
-               {interpolator_label(ip), std::to_string(key.count), noun, expected}, ip.path);
+    emit(ctx, Code::KEY_ARITY, key.at, {interpolator_label(ip), std::to_string(key.count), noun, expected},
+         ip.path);
     return false;
 }
 
@@ -227,7 +227,7 @@ void check_values(const Context& ctx, const model::Interpolator& ip, const model
                 const double expected = i == 15 ? 1.0 : 0.0;
                 if (std::fabs(v[i] - expected) > tolerance) {
                     emit(ctx, Code::KEY_MATRIX_NOT_AFFINE, key.at,
-                               {std::to_string(i), compact(v[i]), compact(expected)}, ip.path);
+                         {std::to_string(i), compact(v[i]), compact(expected)}, ip.path);
                 }
             }
             break;
@@ -266,10 +266,12 @@ void check_interpolator(const Context& ctx, const model::Interpolator& ip) {
     if (ip.kind == InterpKind::trail && ip.weight.value &&
         (*ip.weight.value < kMinWeight || *ip.weight.value > kMaxWeight)) {
         emit(ctx, Code::NUMBER_INVALID, ip.weight.value_at, {ip.weight.text, "; Weight must fit in 32 bits"},
-                   ip.path + "/@Weight");
+             ip.path + "/@Weight");
     }
 
-    const StreamedKeys::Judged* judged = ctx.options.streamed != nullptr ? ctx.options.streamed->find(ip) : nullptr;
+    // Keys judged as they were read (StreamedKeys) are gone: their findings come back here.
+    const StreamedKeys::Judged* judged =
+        ctx.options.streamed != nullptr ? ctx.options.streamed->find(ip) : nullptr;
     if (judged == nullptr) {
         check_key_items(ctx, ip);
         return;

@@ -23,8 +23,13 @@ void check_ticks(const Context& ctx, const model::Timeline& t) {
             ctx.emit({Code::TICK_RANGE, e.at, {std::to_string(e.tick), std::to_string(kMaxTime)}, t.path});
         }
         if (prev != nullptr && e.tick <= prev->tick) {
-            ctx.emit({Code::TICK_NOT_INCREASING, e.at, {std::to_string(e.tick), std::to_string(prev->tick)},
-                      t.path, true, prev->at, "previous tick here"});
+            ctx.emit({Code::TICK_NOT_INCREASING,
+                      e.at,
+                      {std::to_string(e.tick), std::to_string(prev->tick)},
+                      t.path,
+                      true,
+                      prev->at,
+                      "previous tick here"});
         }
         prev = &e;
     }
@@ -62,7 +67,8 @@ void check_counts(const Context& ctx, const model::Timeline& t, const model::Int
     if (m < n) {
         const auto unused = [&](std::size_t i) { return std::to_string(t.tick_at(m + i)); };
         ctx.report(Code::TIMELINE_UNUSED, ip.at,
-                   {label, std::to_string(m), std::to_string(n), list_phrase(n - m, unused, "tick", "ticks", "is", "are")},
+                   {label, std::to_string(m), std::to_string(n),
+                    list_phrase(n - m, unused, "tick", "ticks", "is", "are")},
                    ip.path);
     } else if (m > n && m % n != 0) {
         ctx.report(Code::KEYS_NOT_MULTIPLE, ip.at, {label, std::to_string(m), std::to_string(n)}, ip.path)
@@ -77,7 +83,8 @@ void check_counts(const Context& ctx, const model::Timeline& t, const model::Int
             ip.dropped_keys == 0 ? ip.keys[first_past].at : ctx.options.streamed->key_at(ip, first_past);
         ctx.report(Code::KEYS_PAST_END, at,
                    {label, std::to_string(m), std::to_string(n),
-                    list_phrase(m - first_past, keys, "key", "keys", "lies", "lie"), std::to_string(t.tick_at(n - 1))},
+                    list_phrase(m - first_past, keys, "key", "keys", "lies", "lie"),
+                    std::to_string(t.tick_at(n - 1))},
                    ip.path);
     }
 }

@@ -33,14 +33,17 @@ bool keys_name_targets(model::InterpKind kind) {
         case InterpKind::seg_move:
         case InterpKind::vertex_morph:
         case InterpKind::color_morph:
-        case InterpKind::instance_create: return true;
-        default: return false;
+        case InterpKind::instance_create:
+            return true;
+        default:
+            return false;
     }
 }
 
 }  // namespace
 
-bool StreamedKeys::take(const model::Document& doc, const model::Animation& owner, const model::Interpolator& ip) {
+bool StreamedKeys::take(const model::Document& doc, const model::Animation& owner,
+                        const model::Interpolator& ip) {
     if (keys_name_targets(ip.kind)) return false;
     Judged j;
     j.at = ip.at;

@@ -728,8 +728,9 @@ void Reader::end() {
             return;
         }
         // Keys the consumer takes are parsed into storage reused from element to element:
-        // allocating each element's afresh, and touching new pages for it, was a fifth of
-        // lint's time (perf). What stays in the model is copied out at its exact size.
+        // allocating each element's afresh, and touching new pages for it, was most of the
+        // malloc and page-fault time left in lint (perf). What stays in the model is copied
+        // out at its exact size.
         ip->keys.swap(key_storage_.keys);  // ip's are empty, key_storage_'s empty with room
         ip->numbers.swap(key_storage_.numbers);
         ip->key_extras.swap(key_storage_.key_extras);
