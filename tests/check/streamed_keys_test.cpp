@@ -149,14 +149,30 @@ TEST_CASE("streamed keys: every corpus file reports the same as the whole model"
     CHECK(with_findings > 10);
 }
 
-TEST_CASE("streamed keys: numeric keys are freed, keys that name targets are kept") {
+TEST_CASE("streamed keys: every interpolator's keys are freed, the texts that name targets kept") {
     const std::string xml = anim(
         "<PosInterpolator>[0 0 0] [1 1 1]</PosInterpolator>\n"
         "    <SegSwitchInterpolator>SPATH:MODEL/a SPATH:MODEL/b</SegSwitchInterpolator>");
     const Run r = lint(xml, true, {});
-    CHECK(r.taken == 1);
-    CHECK(r.kept == 1);
-    CHECK(r.dropped_keys == 2);
+    CHECK(r.taken == 2);
+    CHECK(r.kept == 0);
+    CHECK(r.dropped_keys == 4);
+}
+
+TEST_CASE("streamed keys: key targets resolve against names written after them") {
+    // TOB:later is defined after the keys that name it; TOB:nowhere is not defined at all.
+    const std::string xml =
+        "<Animdef>\n  <Animation Name=\"a\" Target=\"SPATH:MODEL/a\">\n"
+        "    <Timeline>0 10</Timeline>\n"
+        "    <SegSwitchInterpolator>TOB:later TOB:nowhere</SegSwitchInterpolator>\n"
+        "    <InstanceCreateInterpolator>\"TOB:later$$TOB:nowhere$$\" \"TOB:nowhere$$TOB:later$$\""
+        "</InstanceCreateInterpolator>\n"
+        "  </Animation>\n  <TargetObject Name=\"later\" Path=\"SPATH:MODEL/later\"/>\n</Animdef>\n";
+    const Run whole = lint(xml, false, {});
+    CHECK(whole.report.find("TOB_UNRESOLVED") != std::string::npos);
+    const Run streamed = lint(xml, true, {});
+    CHECK(streamed.dropped_keys == 4);
+    CHECK(streamed.report == whole.report);
 }
 
 TEST_CASE("streamed keys: a Timeline after its interpolators still places KEYS_PAST_END") {

@@ -44,6 +44,7 @@
 #include <vector>
 
 #include "hsfanim/check/limits.h"
+#include "hsfanim/check/streamed_keys.h"
 #include "hsfanim/model/item_parser.h"
 #include "rules.h"
 #include "suggest.h"
@@ -204,6 +205,19 @@ void check_key_target(const Context& ctx, std::string_view text, Offset at,
     }
 }
 
+// `f(text, at)` for each key of `ip` that has a string, in order: from the
+// model, or from StreamedKeys when the keys were judged as they were read.
+template <class F>
+void for_each_key_text(const Context& ctx, const model::Interpolator& ip, F&& f) {
+    if (ip.dropped_keys == 0) {
+        for (const model::Key& k : ip.keys) {
+            if (k.has_text) f(ip.text_of(k), ip.text_at_of(k));
+        }
+    } else if (const StreamedKeys::Judged* judged = ctx.options.streamed->find(ip)) {
+        for (const StreamedKeys::KeyText& k : judged->texts) f(std::string_view(k.text), k.at);
+    }
+}
+
 void check_keys(const Context& ctx, const model::Interpolator& ip) {
     using model::InterpKind;
     switch (ip.kind) {
@@ -212,23 +226,19 @@ void check_keys(const Context& ctx, const model::Interpolator& ip) {
         case InterpKind::seg_move:
         case InterpKind::vertex_morph:
         case InterpKind::color_morph:
-            for (const model::Key& k : ip.keys) {
-                if (k.has_text) check_key_target(ctx, ip.text_of(k), ip.text_at_of(k), ip.path);
-            }
+            for_each_key_text(ctx, ip,
+                              [&](std::string_view t, Offset at) { check_key_target(ctx, t, at, ip.path); });
             break;
         case InterpKind::instance_create:
-            for (const model::Key& k : ip.keys) {
-                if (!k.has_text) continue;
+            for_each_key_text(ctx, ip, [&](std::string_view t, Offset at) {
                 // "<create>$$<include>$$<colour>": the first two are targets. A key
                 // without both separators is KEY_INSTANCE_FIELDS, not ours.
-                const std::string_view t = ip.text_of(k);
                 const std::size_t a = t.find("$$");
                 const std::size_t b = a == std::string_view::npos ? a : t.find("$$", a + 2);
-                if (b == std::string_view::npos) continue;
-                check_key_target(ctx, t.substr(0, a), ip.text_at_of(k), ip.path);
-                check_key_target(ctx, t.substr(a + 2, b - a - 2),
-                                 static_cast<Offset>(ip.text_at_of(k) + a + 2), ip.path);
-            }
+                if (b == std::string_view::npos) return;
+                check_key_target(ctx, t.substr(0, a), at, ip.path);
+                check_key_target(ctx, t.substr(a + 2, b - a - 2), static_cast<Offset>(at + a + 2), ip.path);
+            });
             break;
         default: break;
     }

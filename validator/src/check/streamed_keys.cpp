@@ -9,8 +9,8 @@
 // at one offset would change. Replayed by check_keys where it would have
 // judged the keys, they reach the sink exactly as from the whole model.
 //
-// Interpolators with nothing to keep (no finding, and no key offset T3 could
-// ask for) get no record: check_keys then walks their keys, which are gone,
+// Interpolators with nothing to keep (no finding, no key text, and no key
+// offset T3 could ask for) get no record: check_keys then walks their keys, which are gone,
 // and finds nothing, as it would have.
 #include "hsfanim/check/streamed_keys.h"
 
@@ -44,7 +44,6 @@ bool keys_name_targets(model::InterpKind kind) {
 
 bool StreamedKeys::take(const model::Document& doc, const model::Animation& owner,
                         const model::Interpolator& ip) {
-    if (keys_name_targets(ip.kind)) return false;
     Judged j;
     j.at = ip.at;
     {
@@ -67,7 +66,14 @@ bool StreamedKeys::take(const model::Document& doc, const model::Animation& owne
         j.past_end_key = (m / n) * (n - 1) + 1;
         j.past_end_at = ip.keys[j.past_end_key].at;
     }
-    if (!j.findings.empty() || !j.key_at.empty() || j.past_end_key != 0) judged_.push_back(std::move(j));
+    if (keys_name_targets(ip.kind)) {
+        for (const model::Key& k : ip.keys) {
+            if (k.has_text) j.texts.push_back({ip.text_at_of(k), std::string(ip.text_of(k))});
+        }
+    }
+    if (!j.findings.empty() || !j.texts.empty() || !j.key_at.empty() || j.past_end_key != 0) {
+        judged_.push_back(std::move(j));
+    }
     return true;
 }
 

@@ -13,14 +13,14 @@
 // The report is the same, byte for byte, as a check of the whole model
 // (tests/check/streamed_keys_test.cpp holds the corpus to that).
 //
-// What it does not take:
-// - the keys of the interpolators whose keys carry target descriptors
-//   (SegSwitch, AttSwitch, SegMove, VertexMorph, ColorMorph,
-//   InstanceCreate): the reference rules resolve those against names that
-//   may come later in the document, so they stay in the model;
-// - anything, when the HOOPS rules run (CheckOptions::hoops): they compare
-//   keys with their neighbours and with their animation's place in the tree.
-//   The caller loads without a consumer then (tool/front_end.cpp).
+// Of the interpolators whose keys carry target descriptors (SegSwitch,
+// AttSwitch, SegMove, VertexMorph, ColorMorph, InstanceCreate) it keeps the
+// texts: the reference rules resolve them against names that may come later
+// in the document.
+//
+// It is not for the HOOPS rules (CheckOptions::hoops): they compare keys
+// with their neighbours and with their animation's place in the tree. The
+// caller loads without a consumer then (tool/front_end.cpp).
 #pragma once
 
 #include <cstddef>
@@ -46,10 +46,17 @@ public:
         std::string note{};
     };
 
+    /// A key's string, for the reference rules (Interpolator::text_of and text_at_of).
+    struct KeyText {
+        model::Offset at;
+        std::string text;
+    };
+
     /// What is kept of one interpolator whose keys were taken.
     struct Judged {
         model::Offset at = 0;           // the interpolator's '<': its identity
         std::vector<Finding> findings;  // in the order the rules found them
+        std::vector<KeyText> texts;     // of the keys that have one, in order, for kinds that name targets
         // The one key offset T3 can ask for (KEYS_PAST_END), when the
         // Animation's Timeline came first; else every key's offset.
         std::size_t past_end_key = 0;
@@ -64,8 +71,7 @@ public:
         std::vector<Finding> modifiers;  // K3 on its entries (check_keys)
     };
 
-    /// model::KeyConsumer: judges and takes the keys of `ip` unless their
-    /// kind is one of those kept (above).
+    /// model::KeyConsumer: judges and takes the keys of `ip`.
     bool take(const model::Document& doc, const model::Animation& owner, const model::Interpolator& ip) override;
     /// model::KeyConsumer: judges and takes the entries of `t` when it has
     /// more than the reader keeps of it anyway.
@@ -76,8 +82,8 @@ public:
     [[nodiscard]] const JudgedTimeline* find(const model::Timeline& t) const;
 
     /// What was kept of `ip`; null when nothing was: its keys are in the
-    /// model, or they were taken and the rules found nothing in them (and T3
-    /// needs no offset of theirs).
+    /// model, or they were taken and nothing of them is needed (no finding,
+    /// no text, no offset T3 asks for).
     [[nodiscard]] const Judged* find(const model::Interpolator& ip) const;
 
     /// The offset of key `index` of `ip`, whose keys were taken; `index` is
