@@ -10,6 +10,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hsfanim/check/check.h"
@@ -342,6 +343,28 @@ TEST_CASE("rt keys: broken quantized keys are refused with their rule") {
     }
 }
 
+namespace {
+
+// `xml` compiled as hsfanim compile does, with every track quantized at
+// `bits` even where that is larger (0: not quantized).
+std::optional<std::vector<std::uint8_t>> compile_quantized(std::string_view xml, unsigned bits,
+                                                           hsfanim::lower::LowerReport* report = nullptr) {
+    hsfanim::diag::DiagnosticSink sink(hsfanim::diag::SinkOptions{});
+    auto doc = hsfanim::model::load(xml, "t.xml", hsfanim::model::LoadOptions{}, sink);
+    REQUIRE(doc.has_value());
+    (void)hsfanim::check::check(*doc, hsfanim::check::CheckOptions{}, sink);
+    REQUIRE(!sink.has_errors());
+    hsfanim::lower::LowerOptions options;
+    options.quantize.enabled = bits != 0;
+    options.quantize.bits = bits;
+    options.quantize.even_if_larger = true;
+    auto bytes = hsfanim::lower::lower(*doc, hsfanim::check::resolve(*doc), options, sink, report);
+    REQUIRE(bytes.has_value());
+    return bytes;
+}
+
+}  // namespace
+
 TEST_CASE(
     "rt keys: behind the checksum, every single-bit flip of a quantized file is refused or plays safely") {
     const char* xml =
@@ -354,18 +377,8 @@ TEST_CASE(
         "<ColorInterpolator>[0 0 0] [1 0.5 0.25]</ColorInterpolator>"
         "<AxisRotInterpolator>0 90 180 720</AxisRotInterpolator>"
         "<TrailInterpolator>[0 0 0] [1 1 1] [2 0 2]</TrailInterpolator></Animation>\n</Animdef>\n";
-    hsfanim::diag::DiagnosticSink sink(hsfanim::diag::SinkOptions{});
-    auto doc = hsfanim::model::load(xml, "t.xml", hsfanim::model::LoadOptions{}, sink);
-    REQUIRE(doc.has_value());
-    (void)hsfanim::check::check(*doc, hsfanim::check::CheckOptions{}, sink);
-    REQUIRE(!sink.has_errors());
-    hsfanim::lower::LowerOptions options;
-    options.quantize.enabled = true;
-    options.quantize.bits = 7;  // records that straddle bytes
-    options.quantize.even_if_larger = true;
     hsfanim::lower::LowerReport report;
-    const auto bytes = hsfanim::lower::lower(*doc, hsfanim::check::resolve(*doc), options, sink, &report);
-    REQUIRE(bytes.has_value());
+    const auto bytes = compile_quantized(xml, 7, &report);  // records that straddle bytes
     for (const auto& t : report.tracks) CHECK(t.bits != 0);
     std::size_t refused = 0, played = 0;
     const std::size_t n = bytes->size() - rt::trailer_size;
@@ -424,17 +437,7 @@ TEST_CASE("rt keys: an interpolator's reader (64-bit loads where 8 bytes remain)
     const std::string xml = "<Animdef TicksPerSecond=\"10\"><Animation Name=\"a\" Target=\"SPATH:MODEL/x\"><Timeline>" +
                             ticks + "</Timeline>" + body + "</Animation></Animdef>";
     for (const unsigned bits : {0U, 7U, 16U}) {
-        hsfanim::diag::DiagnosticSink sink(hsfanim::diag::SinkOptions{});
-        auto doc = hsfanim::model::load(xml, "t.xml", hsfanim::model::LoadOptions{}, sink);
-        REQUIRE(doc.has_value());
-        (void)hsfanim::check::check(*doc, hsfanim::check::CheckOptions{}, sink);
-        REQUIRE(!sink.has_errors());
-        hsfanim::lower::LowerOptions options;
-        options.quantize.enabled = bits != 0;
-        options.quantize.bits = bits;
-        options.quantize.even_if_larger = true;
-        const auto bytes = hsfanim::lower::lower(*doc, hsfanim::check::resolve(*doc), options, sink);
-        REQUIRE(bytes.has_value());
+        const auto bytes = compile_quantized(xml, bits);
         const auto program = rt::Program::open(bytes->data(), bytes->size(), nullptr);
         REQUIRE(program.has_value());
         std::size_t compared = 0;
