@@ -58,9 +58,10 @@ KeyReader::KeyReader(const fb::Interpolator& ip) {
             step_ = ip.quant_step()->data();
         }
     }
-    // Key k's fields start at most at byte ((k + 1) * R - 1) / 8 of the
-    // vector (R bits a record): 8 bytes from there are inside it for every
-    // k + 1 <= 8 * (size - 8) / R.
+    // Key k's fields start at most at bit (k + 1) * R of the vector (R bits
+    // a record; a field of width 0 may start at the record's end), so at
+    // most at byte (k + 1) * R / 8: 8 bytes from there are inside the vector
+    // for every k with (k + 1) * R <= 8 * (size - 8).
     const std::uint64_t record = records().bits;
     if (packed != nullptr && record > 0 && packed->size() > 8) {
         word_keys_ = static_cast<std::uint32_t>(

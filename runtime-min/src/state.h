@@ -72,10 +72,9 @@ struct alignas(64) Channel {
     float start[4] = {};
 };
 
-/// An animation's playback state. Ordered by use: the clock (step,
-/// next_event, clock_runs read it for every animation, several times a
-/// call) fills the first cache line, pass 1 (locate_all) the second, pass 2
-/// the third.
+/// An animation's playback state, ordered by use: first what the clock
+/// (step, next_event, clock_runs) reads for every animation several times a
+/// call, in the first 64 bytes, then pass 1 (locate_all), then pass 2.
 struct Anim {
     bool scheduled = false;
     bool finished = false;

@@ -18,8 +18,9 @@ namespace rt = hsfanim::rt;
 
 namespace {
 
-// Three animations of three channels each on their own targets, keys from a
-// fixed sequence; `linear_keys`: every key written as [l ...].
+// Five animations of three channels each on their own targets, keys from a
+// fixed sequence: looping, ping-pong, once, two keys per tick, one key
+// only; `linear_keys`: every key written as [l ...].
 std::string rig(bool linear_keys) {
     std::uint64_t state = 3;
     const auto next = [&] {
@@ -28,12 +29,13 @@ std::string rig(bool linear_keys) {
     };
     const auto key = [&](const std::string& values) { return linear_keys ? "[l " + values + "]" : "[" + values + "]"; };
     std::string xml = "<Animdef TicksPerSecond=\"30\">\n";
-    for (int a = 0; a < 3; ++a) {
+    for (int a = 0; a < 5; ++a) {
         xml += "<Animation Name=\"a" + std::to_string(a) + "\" Target=\"SPATH:MODEL/t" + std::to_string(a) +
                "\" Loop=\"" + (a == 2 ? "0" : "1") + "\" RLoop=\"" + (a == 1 ? "1" : "0") + "\"><Timeline>";
-        const int keys = 5 + a * 3;
+        const int ticks = 5 + a * 3;
+        const int keys = a == 3 ? 2 * ticks : a == 4 ? 1 : ticks;
         int tick = 0;
-        for (int k = 0; k < keys; ++k, tick += 1 + static_cast<int>(next() * 5)) xml += (k ? " " : "") + std::to_string(tick);
+        for (int k = 0; k < ticks; ++k, tick += 1 + static_cast<int>(next() * 5)) xml += (k ? " " : "") + std::to_string(tick);
         xml += "</Timeline><PosInterpolator>";
         for (int k = 0; k < keys; ++k) {
             xml += key(std::to_string(next() * 20 - 10) + " " + std::to_string(next()) + " " + std::to_string(-next()));

@@ -456,6 +456,15 @@ TEST_CASE("rt keys: an interpolator's reader (64-bit loads where 8 bytes remain)
             } else {
                 continue;  // floats: no bit fields
             }
+            // The bound: the last word key's last field starts at most at bit
+            // word_keys * R, and 8 bytes from that byte are inside the vector.
+            const std::size_t size = ip->dec_base() != nullptr ? ip->dec_keys()->size() : ip->quant_keys()->size();
+            const std::uint64_t record = reader.records().bits;
+            CHECK(reader.word_keys() > 0);  // the 64-bit path is what is compared
+            CHECK(reader.word_keys() <= ip->key_count());
+            CHECK(std::uint64_t{reader.word_keys()} * record / 8 + 8 <= size);
+            CHECK((reader.word_keys() == ip->key_count() ||
+                   (std::uint64_t{reader.word_keys()} + 1) * record > 8 * (size - 8)));  // and no fewer than may be
             for (std::uint32_t k = 0; k < ip->key_count(); ++k) {
                 float a[rt::max_key_floats], b[rt::max_key_floats];
                 reader.read(k, a);

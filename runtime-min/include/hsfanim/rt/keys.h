@@ -85,6 +85,12 @@ public:
     };
     [[nodiscard]] Records records() const;
 
+    /// The keys below this are read with one 64-bit load per field (8
+    /// bytes of the vector remain at each field's first byte), the others
+    /// byte by byte; 0 for readers made from parts (the factories above),
+    /// which do not know the vectors' sizes.
+    [[nodiscard]] std::uint32_t word_keys() const { return word_keys_; }
+
 private:
     // What read() needs for floats and for decimal keys of up to 4
     // components comes first, in 64 bytes: the player reads keys of

@@ -14,7 +14,9 @@
 //   - Read-back is per target (the Program's target index): the state after
 //     the last advance/seek/post/control call, with `changed` bits telling
 //     what that call changed. Strings (segment paths, morph ids, action text)
-//     point into the Program's buffer.
+//     point into the Program's buffer. Read during a call (from an action
+//     callback), targets show the state so far and their `changed` bits are
+//     not set yet (0).
 //   - Actions for the host (INFOTEXT, LOADFILE, LOADURL, DOACTION, '$' user
 //     types) are queued in order (a fixed capacity; overflow drops the newest
 //     and counts it) and, when a callback is set, handed to it as they run.
