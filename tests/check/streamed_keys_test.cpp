@@ -18,11 +18,13 @@
 #include "hsfanim/check/streamed_keys.h"
 #include "hsfanim/diag/sink.h"
 #include "hsfanim/model/load.h"
+#include "lint_string.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace hsfanim;
+using hsfanim::test::one_animation;
 
 // Counts what the reader handed over, and what it let go.
 struct Counting final : model::KeyConsumer {
@@ -107,15 +109,6 @@ std::vector<diag::SinkOptions> orders() {
     return out;
 }
 
-// One animation with a two-tick Timeline, `body` after it.
-std::string anim(std::string_view body, std::string_view timeline = "<Timeline>0 10</Timeline>") {
-    std::string s = "<Animdef>\n  <Animation Name=\"a\" Target=\"SPATH:MODEL/a\">\n    ";
-    s += timeline;
-    s += "\n    ";
-    s += body;
-    s += "\n  </Animation>\n</Animdef>\n";
-    return s;
-}
 
 }  // namespace
 
@@ -150,7 +143,7 @@ TEST_CASE("streamed keys: every corpus file reports the same as the whole model"
 }
 
 TEST_CASE("streamed keys: every interpolator's keys are freed, the texts that name targets kept") {
-    const std::string xml = anim(
+    const std::string xml = one_animation(
         "<PosInterpolator>[0 0 0] [1 1 1]</PosInterpolator>\n"
         "    <SegSwitchInterpolator>SPATH:MODEL/a SPATH:MODEL/b</SegSwitchInterpolator>");
     const Run r = lint(xml, true, {});
@@ -187,14 +180,14 @@ TEST_CASE("streamed keys: a Timeline after its interpolators still places KEYS_P
     CHECK(streamed.report == whole.report);
     CHECK(streamed.dropped_keys == 4);
     // And with the Timeline first, where only that one offset is kept.
-    const std::string first = anim("<PosInterpolator>[0 0 0] [1 1 1] [2 2 2] [3 3 3]</PosInterpolator>");
+    const std::string first = one_animation("<PosInterpolator>[0 0 0] [1 1 1] [2 2 2] [3 3 3]</PosInterpolator>");
     CHECK(lint(first, true, {}).report == lint(first, false, {}).report);
     CHECK(lint(first, false, {}).report.find("KEYS_PAST_END") != std::string::npos);
 }
 
 TEST_CASE("streamed keys: findings come back in the order the rules found them") {
     // Three identical findings then a fourth: folded into the third, as from the whole model.
-    const std::string xml = anim(
+    const std::string xml = one_animation(
         "<ColorInterpolator>[2 0 0] [2 0 0] [2 0 0] [2 0 0] [1 1 1 1] [l 0 0 0]</ColorInterpolator>",
         "<Timeline>0 1 2 3 4 5</Timeline>");
     for (const diag::SinkOptions& o : orders()) {
@@ -243,11 +236,11 @@ TEST_CASE("streamed keys: a Timeline keeps its first and last ticks") {
 TEST_CASE("streamed keys: tick findings and their notes come back from a long Timeline") {
     // Eight ticks, the fourth not increasing (a note points at the third), and one with 'f'
     // (not applicable to a Timeline entry); 8 keys, so T3 has nothing to say.
-    const std::string xml = anim("<PosInterpolator>" + std::string(8 * 8, ' ') + "</PosInterpolator>",
+    const std::string xml = one_animation("<PosInterpolator>" + std::string(8 * 8, ' ') + "</PosInterpolator>",
                                  "<Timeline>0 1 2 2 [f 4] 5 6 7</Timeline>");
     std::string keys;
     for (int i = 0; i < 8; ++i) keys += "[0 0 0] ";
-    const std::string doc = anim("<PosInterpolator>" + keys + "</PosInterpolator>",
+    const std::string doc = one_animation("<PosInterpolator>" + keys + "</PosInterpolator>",
                                  "<Timeline>0 1 2 2 [f 4] 5 6 7</Timeline>");
     const Run whole = lint(doc, false, {});
     CHECK(whole.report.find("TICK_NOT_INCREASING") != std::string::npos);

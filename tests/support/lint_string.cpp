@@ -34,4 +34,13 @@ std::string lint_code(std::string_view xml, std::string_view code, check::CheckO
     return lint(xml, options, so).text;
 }
 
+std::string one_animation(std::string_view body, std::string_view timeline) {
+    std::string s = "<Animdef>\n  <Animation Name=\"a\" Target=\"SPATH:MODEL/a\">\n    ";
+    s += timeline;
+    s += "\n    ";
+    s += body;
+    s += "\n  </Animation>\n</Animdef>\n";
+    return s;
+}
+
 }  // namespace hsfanim::test

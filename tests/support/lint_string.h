@@ -20,6 +20,11 @@ struct LintRun {
 [[nodiscard]] LintRun lint(std::string_view xml, check::CheckOptions options = {},
                            diag::SinkOptions sink_options = {});
 
+/// A document of one animation with a two-tick Timeline (or `timeline`),
+/// then `body`: `body` is line 4 and starts at column 5.
+[[nodiscard]] std::string one_animation(std::string_view body,
+                                        std::string_view timeline = "<Timeline>0 10</Timeline>");
+
 /// Only the diagnostics with `code`, rendered.
 [[nodiscard]] std::string lint_code(std::string_view xml, std::string_view code,
                                     check::CheckOptions options = {});
