@@ -7,7 +7,7 @@ file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cp
 hsfanim_add_test(hsfanim_unit_tests ${unit_sources})
 target_link_libraries(hsfanim_unit_tests PRIVATE hsfanim::check hsfanim::lower hsfanim::raise hsfanim::hoops hsfanim::rt
                                                  hsfanim::schema_fbs hsfanim::plot)
-target_include_directories(hsfanim_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/validator/src)
+target_include_directories(hsfanim_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/validator/src ${PROJECT_SOURCE_DIR}/runtime-min/src)
 
 # The golden corpus: every case under corpus/valid and corpus/invalid.
 add_executable(corpus_runner support/corpus_runner.cpp)

@@ -18,6 +18,11 @@
 //   - advance moves the clock in sub-steps that end exactly at every event:
 //     a delay running out, an animation reaching its end, a sensor arming, a
 //     delayed action falling due; channels are evaluated once, at the end.
+//     The events wait in queues ordered by tick (event_queue.h), and an
+//     animation's delay and position are brought up to date only when it is
+//     read or changed (sync): a sub-step costs O(log n) per event it holds,
+//     never a pass over every animation or sensor, so that a call of many
+//     events costs what they do, not their number times the file's size.
 //   - Controls act on the whole subtree. activate continues from the current
 //     position (a finished animation starts over), deactivate stops where it
 //     is, reset stops and applies position 0, restart starts over at 0.
@@ -39,6 +44,8 @@ namespace {
 using flatbuffers::uoffset_t;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
+// A call's bound (begin): its sub-steps, and 4 events per sub-step, animation and sensor.
+constexpr std::uint64_t max_sub_steps = 100000;
 
 double first_tick(const Anim& a) { return a.first; }
 
@@ -54,14 +61,74 @@ double compute_total_length(const Anim& a) {
     return start + (loop == 0 ? 1.0 : static_cast<double>(loop)) * std::max(0.0, cycle);
 }
 
-bool clock_runs(const Player::State& s, std::uint32_t i) {
-    // An animation's clock runs when it is scheduled and every ancestor has started.
-    if (!s.anims[i].scheduled) return false;
-    for (std::int32_t j = s.anims[i].parent; j >= 0; j = s.anims[static_cast<std::size_t>(j)].parent) {
-        const Anim& p = s.anims[static_cast<std::size_t>(j)];
-        if (!p.scheduled || p.wait > 0) return false;
+// Brings a's delay and position up to s.now: what one sub-step does to them
+// (the delay runs out first, then the position moves), over every sub-step
+// since `at`. No event of a's falls between (reschedule queues it, and step
+// ends a sub-step there), so its state was the same over all of them.
+void sync(const Player::State& s, Anim& a) {
+    double d = s.now - a.at;
+    a.at = s.now;
+    if (!a.ticking || d <= 0) return;
+    if (a.wait > 0) {
+        const double w = std::min(a.wait, d);
+        a.wait -= w;
+        d -= w;
+        if (a.wait > 0) return;
     }
-    return true;
+    if (!a.finished) a.r += d;
+}
+
+// Queues animation i's next event from its state (synced): its delay
+// running out, its first tick, or its end; none while its clock stands or
+// once it finished. Judges again the level sensors watching it when whether
+// it runs changed.
+void reschedule(Player::State& s, std::uint32_t i) {
+    Anim& a = s.anims[i];
+    const bool running = anim_running(s, i);
+    if (running != a.running_seen) {
+        a.running_seen = running;
+        judge_again(s, s.index.level_by_animation.row(i));
+    }
+    double at = inf;
+    a.due = Due::idle;
+    if (!a.ticking || a.finished) {
+        // its clock stands, or it is over: no event
+    } else if (a.wait > 0) {
+        a.due = Due::wait, at = s.now + a.wait;
+    } else if (a.r < first_tick(a)) {
+        a.due = Due::start, at = s.now + (first_tick(a) - a.r);
+    } else if (total_length(a) < inf) {
+        a.due = Due::finish, at = s.now + std::max(0.0, total_length(a) - a.r);
+    }
+    if (a.due == Due::idle) {
+        s.clock.erase(i);
+    } else {
+        s.clock.set(i, at);
+    }
+}
+
+// After the subtree of `root` changed (synced before): whose clocks run, in
+// pre-order (a parent before its children): a clock runs when its animation
+// is scheduled and every ancestor is scheduled with its delay over.
+void refresh(Player::State& s, std::uint32_t root) {
+    const std::uint32_t end = root + 1 + s.anims[root].a->descendant_count();
+    for (std::uint32_t j = root; j < end; ++j) {
+        Anim& a = s.anims[j];
+        sync(s, a);
+        bool runs = a.scheduled;
+        if (runs && a.parent >= 0) {
+            const Anim& p = s.anims[static_cast<std::size_t>(a.parent)];
+            runs = p.ticking && p.wait <= 0;
+        }
+        a.ticking = runs;
+        reschedule(s, j);
+    }
+}
+
+// Brings the subtree of `anim` up to s.now, before a control changes it.
+void sync_subtree(Player::State& s, std::uint32_t anim) {
+    const std::uint32_t end = anim + 1 + s.anims[anim].a->descendant_count();
+    for (std::uint32_t j = anim; j < end; ++j) sync(s, s.anims[j]);
 }
 
 // The ticks an animation waits once its parent has started (top level: from
@@ -104,7 +171,8 @@ void reset_channels(Player::State& s, std::uint32_t anim) {
 void locate_all(Player::State& s) {
     for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
         Anim& a = s.anims[i];
-        a.runs = clock_runs(s, i) && a.wait <= 0 && !a.finished;
+        sync(s, a);
+        a.runs = a.ticking && a.wait <= 0 && !a.finished;
         a.ph = phase(a.runs || a.evaluate_once ? a.r : -1, a.ticks, a.length, a.loop, a.rloop, a.accel, a.decel);
         a.located = false;
         if (!a.ph.started || !a.has_timeline) continue;
@@ -188,6 +256,12 @@ void evaluate(Player::State& s) {
 // The start of every call: the targets the last call wrote are unchanged
 // until written again (finish reports only what this call wrote).
 void begin(Player::State& s) {
+    // A bound on the sub-steps and events of a call keeps chains of events
+    // that feed each other (an animation of length 0 restarted by its own
+    // finish) finite and a call's cost bounded by the file's size: past
+    // either, the rest of the call's time is dropped, and the events still
+    // due wait for the next call.
+    s.events_left = 4 * (max_sub_steps + s.anims.size() + s.sensors.size());
     for (std::size_t k = 0; k < s.written_count; ++k) s.targets[s.written[k]].changed = 0;
     s.written_count = 0;
     if (++s.call == 0) {  // after 2^32 calls: no target is marked written by the new call 1
@@ -239,56 +313,79 @@ void finish(Player::State& s) {
     s.rewound = false;
 }
 
-// Ticks until the next event; inf when none.
+// The tick of the next event; inf when none.
 double next_event(const Player::State& s) {
-    double next = next_sensor_time(s);
-    for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
-        const Anim& a = s.anims[i];
-        if (!clock_runs(s, i) || a.finished) continue;
-        if (a.wait > 0) {
-            next = std::min(next, a.wait);
-        } else if (a.r < first_tick(a)) {
-            next = std::min(next, first_tick(a) - a.r);  // starts running (ONANIMRUNNING)
-        } else {
-            next = std::min(next, std::max(0.0, total_length(a) - a.r));
+    const double next = s.clock.empty() ? inf : s.clock.top_time();
+    return std::min(next, next_sensor_event(s));
+}
+
+// Takes the animation events due by s.now off the clock: a delay that ran out
+// (its subtree's clocks may start), a first tick reached, and, into
+// s.finishing, the ends; an end of an animation before `cursor` waits for
+// the next sub-step (finish_due has gone past it, as a pass in animation
+// order would have). A due event happens at its tick: what it waited for is
+// over, whatever rounding left of it.
+void take_due(Player::State& s, std::uint32_t cursor) {
+    while (s.events_left > 0 && !s.clock.empty() && s.clock.top_time() <= s.now) {
+        --s.events_left;
+        const std::uint32_t i = s.clock.pop();
+        Anim& a = s.anims[i];
+        sync(s, a);
+        switch (a.due) {
+            case Due::wait:
+                a.wait = 0;
+                refresh(s, i);
+                break;
+            case Due::start:
+                a.r = std::max(a.r, first_tick(a));
+                reschedule(s, i);
+                break;
+            case Due::finish:
+                a.r = std::max(a.r, total_length(a));
+                a.due = Due::idle;
+                (i >= cursor ? s.finishing : s.held).set(i, i);
+                break;
+            case Due::idle: break;
         }
     }
-    return next;
+}
+
+// Finishes, in animation order, the animations at their end: the final
+// state is applied on this sub-step, then ONANIMFINISHED (whose actions may
+// start, stop or end others: those after it are judged in this pass).
+void finish_due(Player::State& s) {
+    take_due(s, 0);
+    while (!s.finishing.empty()) {
+        const std::uint32_t i = s.finishing.pop();
+        Anim& a = s.anims[i];
+        sync(s, a);
+        if (a.ticking && a.wait <= 0 && !a.finished && a.r >= total_length(a)) {
+            a.finished = true;  // stays scheduled: its children keep their clock
+            a.evaluate_once = true;
+            reschedule(s, i);
+            fire_event(s, fb::Event::OnAnimFinished, fb::RefKind::Animation, static_cast<std::int32_t>(i), nullptr);
+        }
+        take_due(s, i + 1);
+    }
+    while (!s.held.empty()) reschedule(s, s.held.pop());  // due again at s.now: the next sub-step
 }
 
 void step(Player::State& s, double ticks) {
     double remaining = ticks;
-    // Each pass ends at an event or the end; a bound keeps pathological
-    // chains (an animation of length 0 restarted by its own finish) finite.
-    for (int pass = 0; pass < 100000; ++pass) {
-        const double h = std::min(remaining, next_event(s));
-        s.now += h;
-        remaining -= h;
-        // Children first (they follow their parents in pre-order): a child
-        // whose parent starts at the end of this sub-step gets none of it.
-        for (std::size_t i = s.anims.size(); i-- > 0;) {
-            if (!clock_runs(s, static_cast<std::uint32_t>(i))) continue;
-            Anim& a = s.anims[i];
-            double d = h;
-            if (a.wait > 0) {
-                const double w = std::min(a.wait, d);
-                a.wait -= w;
-                d -= w;
-                if (a.wait > 0) continue;
-            }
-            if (!a.finished) a.r += d;
+    // Each sub-step ends at an event or the end; the call's bound (begin)
+    // keeps chains of events that feed each other finite.
+    for (std::uint64_t pass = 0; pass < max_sub_steps && s.events_left > 0; ++pass) {
+        const double next = next_event(s);
+        if (next - s.now < remaining) {
+            remaining -= std::max(0.0, next - s.now);
+            s.now = std::max(s.now, next);
+        } else {
+            s.now += remaining;
+            remaining = 0;
         }
-        advance_sensor_waits(s, h);
-        // Finishing: the final state is applied on this step, then ONANIMFINISHED.
-        for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
-            Anim& a = s.anims[i];
-            if (!clock_runs(s, i) || a.wait > 0 || a.finished) continue;
-            if (a.r >= total_length(a)) {
-                a.finished = true;  // stays scheduled: its children keep their clock
-                a.evaluate_once = true;
-                fire_event(s, fb::Event::OnAnimFinished, fb::RefKind::Animation, static_cast<std::int32_t>(i), nullptr);
-            }
-        }
+        take_due(s, 0);
+        arm_due_sensors(s);
+        finish_due(s);
         run_due_actions(s);
         check_level_sensors(s);
         if (remaining <= 0) break;
@@ -298,20 +395,28 @@ void step(Player::State& s, double ticks) {
 
 }  // namespace
 
+// Whether its clock runs and it has reached its first tick (a start event
+// sets r there, so that r, kept at `at`, tells it between syncs).
 bool anim_running(const Player::State& s, std::uint32_t anim) {
     const Anim& a = s.anims[anim];
-    return clock_runs(s, anim) && a.wait <= 0 && !a.finished && a.r >= first_tick(a);
+    return a.ticking && a.wait <= 0 && !a.finished && a.r >= first_tick(a);
 }
 
 void schedule_initial(Player::State& s) {
+    s.clock.clear();
+    s.finishing.clear();
     for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
         Anim& a = s.anims[i];
         a.scheduled = a.active;
         a.wait = a.child_wait;
         a.r = a.current_tick;
+        a.at = s.now;
+        a.ticking = false;
         a.finished = false;
         a.evaluate_once = false;
     }
+    // In pre-order, a parent's clock is known before its children's.
+    for (std::uint32_t i = 0; i < s.anims.size(); i += 1 + s.anims[i].a->descendant_count()) refresh(s, i);
 }
 
 void control_activate(Player::State& s, std::uint32_t anim, double delay) {
@@ -321,13 +426,17 @@ void control_activate(Player::State& s, std::uint32_t anim, double delay) {
         return;
     }
     // Continue: the animation waits `delay`, its descendants keep what is left of their own waits.
+    sync_subtree(s, anim);
     subtree(s, anim, [&](Anim& a, std::uint32_t) { a.scheduled = true; });
     s.anims[anim].wait = delay;
+    refresh(s, anim);
 }
 
 void control_deactivate(Player::State& s, std::uint32_t anim) {
     if (anim >= s.anims.size()) return;
+    sync_subtree(s, anim);
     subtree(s, anim, [&](Anim& a, std::uint32_t) { a.scheduled = false; });
+    refresh(s, anim);
 }
 
 // Rewinds the subtree: position 0, each descendant waiting child_wait again.
@@ -342,18 +451,22 @@ void rewind(Player::State& s, std::uint32_t anim) {
 
 void control_reset(Player::State& s, std::uint32_t anim) {
     if (anim >= s.anims.size()) return;
+    sync_subtree(s, anim);
     rewind(s, anim);
     subtree(s, anim, [&](Anim& a, std::uint32_t) {
         a.scheduled = false;
         a.evaluate_once = true;
     });
+    refresh(s, anim);
 }
 
 void control_restart(Player::State& s, std::uint32_t anim, double delay) {
     if (anim >= s.anims.size()) return;
+    sync_subtree(s, anim);
     rewind(s, anim);
     subtree(s, anim, [&](Anim& a, std::uint32_t) { a.scheduled = true; });
     s.anims[anim].wait = delay;
+    refresh(s, anim);
 }
 
 // ---- Player ----------------------------------------------------------------------------------
@@ -388,6 +501,9 @@ std::optional<Player> Player::create(const Program& program) {
     std::uint32_t turns = 0;
     s->anims.resize(na);
     s->out.resize(na);
+    s->clock.reset(na);
+    s->finishing.reset(na);
+    s->held.reset(na);
     std::uint32_t c = 0;
     for (std::uint32_t i = 0; i < na; ++i) {
         const fb::Animation* fa = d.animations()->Get(i);
@@ -548,6 +664,7 @@ void Player::seek(double tick) {
     for (Anim& a : s.anims) forget_hint(a);
     s.pending_count = 0;
     s.depth = 0;
+    s.level_dirty.clear();
     schedule_initial(s);
     sensors_initial(s);
     step(s, tick);

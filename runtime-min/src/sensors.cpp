@@ -139,12 +139,29 @@ void push_host(Player::State& s, std::uint32_t sensor, const fb::Action* a) {
     if (s.callback != nullptr) s.callback(h, s.user);
 }
 
+// The sensor arms after `ticks` (replacing a wait it had).
 void set_arm_wait(Player::State& s, std::uint32_t sensor, double ticks) {
     SensorState& st = s.sensors[sensor];
-    st.arm_wait = ticks;
-    if (st.waiting) return;
     st.waiting = true;
-    s.waiting[s.waiting_count++] = sensor;
+    st.arm_at = s.now + ticks;
+    s.arming.set(sensor, st.arm_at);
+}
+
+void cancel_arm_wait(Player::State& s, std::uint32_t sensor) {
+    s.sensors[sensor].waiting = false;
+    s.arming.erase(sensor);
+}
+
+void set_armed(Player::State& s, std::uint32_t sensor, bool armed) {
+    SensorState& st = s.sensors[sensor];
+    if (st.armed == armed) return;
+    st.armed = armed;
+    judge_again(s, s.index.level_by_sensor.row(sensor));
+}
+
+void disarm(Player::State& s, std::uint32_t sensor) {
+    set_armed(s, sensor, false);
+    cancel_arm_wait(s, sensor);
 }
 
 void execute(Player::State& s, std::uint32_t sensor, const fb::Action* a) {
@@ -165,15 +182,15 @@ void execute(Player::State& s, std::uint32_t sensor, const fb::Action* a) {
             break;
         case fb::ActionType::Deactivate:
             if (anim) control_deactivate(s, t);
-            if (sens) s.sensors[t].armed = false, s.sensors[t].arm_wait = -1;
+            if (sens) disarm(s, t);
             break;
         case fb::ActionType::Reset:
             if (anim) control_reset(s, t);
-            if (sens) s.sensors[t].armed = false, s.sensors[t].arm_wait = -1;
+            if (sens) disarm(s, t);
             break;
         case fb::ActionType::Restart:
             if (anim) control_restart(s, t, 0);
-            if (sens) s.sensors[t].armed = false, arm_sensor(s, t);
+            if (sens) set_armed(s, t, false), arm_sensor(s, t);
             break;
         case fb::ActionType::InfoText:
         case fb::ActionType::LoadFile:
@@ -235,10 +252,9 @@ bool fires(const Player::State& s, std::uint32_t i, fb::Event event, fb::RefKind
 }  // namespace
 
 void arm_sensor(Player::State& s, std::uint32_t sensor) {
-    SensorState& st = s.sensors[sensor];
-    st.arm_wait = -1;
-    if (st.armed) return;
-    st.armed = true;
+    cancel_arm_wait(s, sensor);
+    if (s.sensors[sensor].armed) return;
+    set_armed(s, sensor, true);
     fire_event(s, fb::Event::OnSensorActivated, fb::RefKind::Sensor, static_cast<std::int32_t>(sensor), nullptr);
 }
 
@@ -248,7 +264,7 @@ void sensors_create(Player::State& s) {
     const std::uint32_t nt = d.targets() == nullptr ? 0 : d.targets()->size();
     const std::uint32_t na = d.animations() == nullptr ? 0 : d.animations()->size();
     SensorIndex& x = s.index;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> pointer[3], finished, activated;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pointer[3], finished, activated, level_animation, level_sensor;
     std::size_t conditions = 0;
     for (std::uint32_t i = 0; i < ns; ++i) {
         const auto* conds = d.sensors()->Get(i)->conditions();
@@ -275,11 +291,25 @@ void sensors_create(Player::State& s) {
                 default: break;  // level conditions
             }
         }
-        if (only_levels) x.level_only.push_back(i);
+        if (!only_levels) continue;
+        x.level_only.push_back(i);
+        // What a level-only sensor's verdict depends on: whether it is armed, and its conditions' targets.
+        level_sensor.emplace_back(i, i);
+        for (uoffset_t k = 0; k < conds->size(); ++k) {
+            const fb::Condition* c = conds->Get(k);
+            const auto t = static_cast<std::uint32_t>(c->target());
+            if (c->event() == fb::Event::OnAnimRunning && c->target_kind() == fb::RefKind::Animation) {
+                level_animation.emplace_back(t, i);
+            } else if (c->event() == fb::Event::OnSensorActive && c->target_kind() == fb::RefKind::Sensor) {
+                level_sensor.emplace_back(t, i);
+            }
+        }
     }
     for (int e = 0; e < 3; ++e) x.pointer[e] = rows(std::move(pointer[e]), nt);
     x.finished = rows(std::move(finished), na);
     x.activated = rows(std::move(activated), ns);
+    x.level_by_animation = rows(std::move(level_animation), na);
+    x.level_by_sensor = rows(std::move(level_sensor), ns);
     std::sort(x.action.begin(), x.action.end());
     x.action.erase(std::unique(x.action.begin(), x.action.end()), x.action.end());
     x.spaths = sorted_spaths(d);
@@ -293,51 +323,44 @@ void sensors_create(Player::State& s) {
     x.scratch.resize(std::max<std::size_t>(conditions, 1));
     x.due.resize(std::max<std::uint32_t>(ns, 1));
     s.sensors.resize(ns);
-    s.waiting.resize(std::max<std::uint32_t>(ns, 1));
+    s.arming.reset(ns);
+    s.level_dirty.reset(ns);
 }
 
 void sensors_initial(Player::State& s) {
-    s.waiting_count = 0;
+    s.arming.clear();
     for (std::uint32_t i = 0; i < s.sensors.size(); ++i) {
         const fb::Sensor* sn = s.doc->sensors()->Get(i);
         s.sensors[i] = SensorState{};
         if (sn->active()) set_arm_wait(s, i, static_cast<double>(s.doc->delay()) + sn->delay());
     }
-    advance_sensor_waits(s, 0);
+    for (const std::uint32_t i : s.index.level_only) s.level_dirty.set(i, i);
+    arm_due_sensors(s);
 }
 
-double next_sensor_time(const Player::State& s) {
-    double next = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < s.waiting_count; ++j) {
-        const double w = s.sensors[s.waiting[j]].arm_wait;
-        if (w >= 0) next = std::min(next, w);
-    }
-    if (s.pending_count > 0) next = std::min(next, std::max(0.0, s.pending[0].due - s.now));
+double next_sensor_event(const Player::State& s) {
+    double next = s.arming.empty() ? std::numeric_limits<double>::infinity() : s.arming.top_time();
+    if (s.pending_count > 0) next = std::min(next, std::max(s.now, s.pending[0].due));
     return next;
 }
 
-void advance_sensor_waits(Player::State& s, double h) {
-    // Count down, then arm the sensors whose delay ran out, in sensor order
-    // (arming runs actions, which may start or cancel other waits).
+void arm_due_sensors(Player::State& s) {
+    // Arming runs actions, which may start or cancel other waits: those
+    // cancelled or moved later in the meantime do not arm.
     std::size_t due = 0;
-    std::size_t kept = 0;
-    for (std::size_t j = 0; j < s.waiting_count; ++j) {
-        const std::uint32_t i = s.waiting[j];
-        SensorState& st = s.sensors[i];
-        if (st.arm_wait < 0) {
-            st.waiting = false;
-            continue;
-        }
-        st.arm_wait = std::max(0.0, st.arm_wait - h);
-        if (st.arm_wait == 0) s.index.due[due++] = i;
-        s.waiting[kept++] = i;
+    while (s.events_left > 0 && !s.arming.empty() && s.arming.top_time() <= s.now) {
+        --s.events_left;
+        s.index.due[due++] = s.arming.pop();
     }
-    s.waiting_count = kept;
     std::sort(s.index.due.begin(), s.index.due.begin() + static_cast<std::ptrdiff_t>(due));
     for (std::size_t j = 0; j < due; ++j) {
         const std::uint32_t i = s.index.due[j];
-        if (s.sensors[i].arm_wait == 0) arm_sensor(s, i);
+        if (s.sensors[i].waiting && !s.arming.contains(i)) arm_sensor(s, i);
     }
+}
+
+void judge_again(Player::State& s, std::span<const std::uint32_t> row) {
+    for (const std::uint32_t i : row) s.level_dirty.set(i, i);
 }
 
 void fire_event(Player::State& s, fb::Event event, fb::RefKind kind, std::int32_t target, const char* value) {
@@ -398,7 +421,12 @@ void run_due_actions(Player::State& s) {
 }
 
 void check_level_sensors(Player::State& s) {
-    for (const std::uint32_t i : s.index.level_only) {
+    // Only the sensors whose armed state or whose conditions' targets changed
+    // since they were judged (judge_again): the others would judge as before.
+    // Firing only queues actions, so judging one changes no other's verdict.
+    while (s.events_left > 0 && !s.level_dirty.empty()) {
+        --s.events_left;
+        const std::uint32_t i = s.level_dirty.pop();
         const auto* conds = s.doc->sensors()->Get(i)->conditions();
         bool all = s.sensors[i].armed;
         for (uoffset_t k = 0; k < conds->size() && all; ++k) all = level(s, conds->Get(k));

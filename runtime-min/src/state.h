@@ -13,6 +13,7 @@
 #include "hsfanim/rt/keys.h"
 #include "hsfanim/rt/ticks.h"
 #include "hsfanim/rt/player.h"
+#include "event_queue.h"
 
 static_assert(FLATBUFFERS_LITTLEENDIAN, "runtime-min reads tick vectors in place (little-endian hosts)");
 
@@ -72,12 +73,25 @@ struct alignas(64) Channel {
     float start[4] = {};
 };
 
+/// What an animation's entry in Player::State::clock stands for: the tick
+/// at which its delay runs out, it reaches its first tick, or it finishes.
+enum class Due : std::uint8_t { idle, wait, start, finish };
+
 /// An animation's playback state, ordered by use: first what the clock
-/// (step, next_event, clock_runs) reads for every animation several times a
-/// call, in the first 64 bytes, then pass 1 (locate_all), then pass 2.
+/// (player.cpp sync, reschedule) reads, then pass 1 (locate_all), then pass 2.
+///
+/// `wait` and `r` hold their values at tick `at`; while the clock runs they
+/// change with time (the delay first, then the position), and are brought
+/// up to the present (sync) only when the animation is read or changed, or
+/// its event is due: a call does not touch every animation per sub-step.
 struct Anim {
     bool scheduled = false;
     bool finished = false;
+    // Its clock runs: it is scheduled, and every ancestor is scheduled with
+    // its delay over (player.cpp refresh keeps it for a subtree).
+    bool ticking = false;
+    bool running_seen = false;  // anim_running when last rescheduled (the level sensors watching it)
+    Due due = Due::idle;        // what its entry in Player::State::clock is
     bool evaluate_once = false;  // apply the current position on the next evaluation even if not scheduled
     // Pass 1 of an evaluation (player.cpp locate_all), for pass 2.
     bool runs = false;     // its clock runs, its delay is over, not finished
@@ -88,8 +102,9 @@ struct Anim {
     // the buffer costs a vtable lookup and a cache miss per field.
     std::int32_t parent = -1;
     std::uint32_t loop = 0;
-    double wait = 0;   // ticks before its clock runs
-    double r = 0;      // relative tick
+    double wait = 0;   // ticks before its clock runs, at `at`
+    double r = 0;      // relative tick, at `at`
+    double at = 0;     // the tick (Player::State::now) at which wait and r were last brought up to date
     double total = 0;  // the relative tick at which the last cycle ends (inf: loops forever)
     double first = 0;  // ticks[0] (0 without ticks)
     std::uint32_t hint = 0;  // the timeline interval of the last evaluation (clock.h locate)
@@ -114,8 +129,8 @@ struct Anim {
 
 struct SensorState {
     bool armed = false;
-    bool waiting = false;  // listed in Player::State::waiting
-    double arm_wait = -1;  // >= 0: arms after that many ticks
+    bool waiting = false;  // arms at tick arm_at (queued in Player::State::arming until then)
+    double arm_at = 0;
     bool level_prev = false;
 };
 
@@ -140,6 +155,10 @@ struct SensorIndex {
     Rows animations;       // by target: the animations on it (IdleOnly)
     std::vector<std::pair<std::string_view, std::uint32_t>> action;  // OnSensorAction: (Value, sensor), sorted
     std::vector<std::uint32_t> level_only;  // sensors whose conditions are all level conditions
+    // The level-only sensors to judge again when an animation starts or
+    // stops running (by animation) or a sensor is armed or disarmed (by sensor).
+    Rows level_by_animation;
+    Rows level_by_sensor;
     std::vector<std::uint32_t> scratch;     // candidates of one event (capacity: every condition)
     std::vector<std::uint32_t> due;         // sensors whose arming delay ran out in one sub-step
 };
@@ -169,8 +188,13 @@ struct Player::State {
     std::vector<std::uint32_t> capturing;  // the channels whose key 0 is '*' (Channel::captured)
     std::vector<SensorState> sensors;
     SensorIndex index;
-    std::vector<std::uint32_t> waiting;  // sensors with arm_wait >= 0 (and stale ones, dropped lazily)
-    std::size_t waiting_count = 0;
+    // The events of a call's sub-steps (player.cpp step), each found in
+    // O(log n): the animations by their next event (Anim::due), the sensors
+    // by the tick they arm at; the animations whose finish is due, by index
+    // (they finish in animation order), and those held for the next
+    // sub-step; the level-only sensors to judge, by index.
+    EventQueue clock, arming, finishing, held, level_dirty;
+    std::uint64_t events_left = 0;  // events the current call may still take (player.cpp begin)
     std::vector<Pending> pending;  // a min-heap on (due, seq) of pending_count entries
     std::size_t pending_count = 0;
     std::uint64_t seq = 0;
@@ -264,7 +288,11 @@ void fire_event(Player::State& s, fb::Event event, fb::RefKind kind, std::int32_
 void run_due_actions(Player::State& s);
 void check_level_sensors(Player::State& s);
 void arm_sensor(Player::State& s, std::uint32_t sensor);
-double next_sensor_time(const Player::State& s);
-void advance_sensor_waits(Player::State& s, double h);
+/// The tick of the next sensor event (arming, a delayed action); inf when none.
+double next_sensor_event(const Player::State& s);
+/// Arms the sensors whose delay has run out by s.now, in sensor order.
+void arm_due_sensors(Player::State& s);
+/// Queues the level-only sensors of `row` to be judged again (check_level_sensors).
+void judge_again(Player::State& s, std::span<const std::uint32_t> row);
 
 }  // namespace hsfanim::rt

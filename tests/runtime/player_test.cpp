@@ -431,3 +431,64 @@ TEST_CASE("rt: forward playback of linear and slerped channels is exactly a seek
         CHECK_MESSAGE(same(q->target(0), r->target(0)), "tick " << t);
     }
 }
+
+// A call's events (reliability.md §7 B.7): each found through the clock's
+// queues, so a call with thousands of them costs thousands of queue steps,
+// not thousands of passes over every animation; they still happen at their
+// own ticks and in order.
+TEST_CASE("rt: thousands of animations that end at different ticks finish in one call, each at its tick") {
+    constexpr int n = 3000;
+    std::string body;
+    for (int i = 1; i <= n; ++i) {
+        const std::string k = std::to_string(i);
+        body += "<Animation Name=\"a" + k + "\" Target=\"SPATH:MODEL/p" + k + "\"><Timeline>0 " + k +
+                "</Timeline><PosInterpolator>[0 0 0] [" + k + " 0 0]</PosInterpolator></Animation>\n";
+        body += "<Sensor><Condition Target=\"ANIM:a" + k + "\" Event=\"ONANIMFINISHED\"/><Action Type=\"DOACTION\" Value=\"" +
+                k + "\"/></Sensor>\n";
+    }
+    Played p(doc(body));
+    p->advance_ticks(n + 1);
+    REQUIRE(p->actions().size() == n);
+    for (int i = 1; i <= n; ++i) {
+        const rt::HostAction& h = p->actions()[static_cast<std::size_t>(i - 1)];
+        CHECK(h.tick == i);
+        CHECK(std::string(h.value) == std::to_string(i));
+        CHECK(p->animation(static_cast<std::uint32_t>(i - 1)).finished);
+        CHECK(p->target(static_cast<std::uint32_t>(i - 1)).translation.x == i);
+    }
+    // The same from a seek, and each animation's end shown a tick before it.
+    p->clear_actions();
+    p->seek(n / 2 + 0.5);
+    CHECK(p->actions().size() == n / 2);
+    CHECK_FALSE(p->animation(n / 2).finished);
+    CHECK(p->target(n / 2).translation.x == Approx(n / 2 + 0.5));
+}
+
+TEST_CASE("rt: a level-only sensor fires on each rise of its conditions, whoever changed them") {
+    // b waits 5 ticks and runs 10; "up" fires when it starts running, "down"
+    // when it is not running (at tick 0, and once it finished); "armed" when
+    // sensor "late" (armed by its own delay of 7) is active.
+    Played p(doc(pos_anim("", "0 10", "[0 0 0] [10 0 0]") +
+                 "<Animation Name=\"b\" Target=\"SPATH:MODEL/lid\" Delay=\"5\"><Timeline>0 10</Timeline>"
+                 "<PosInterpolator>[0 0 0] [0 10 0]</PosInterpolator></Animation>\n"
+                 "<Sensor Name=\"up\"><Condition Target=\"ANIM:b\" Event=\"ONANIMRUNNING\"/>"
+                 "<Action Type=\"DOACTION\" Value=\"up\"/></Sensor>\n"
+                 "<Sensor Name=\"down\"><Condition Target=\"ANIM:b\" Event=\"ONANIMRUNNING\" Invert=\"1\"/>"
+                 "<Action Type=\"DOACTION\" Value=\"down\"/></Sensor>\n"
+                 "<Sensor Name=\"late\" Delay=\"7\"><Condition Target=\"SPATH:MODEL/box\" Event=\"ONLCLICK\"/>"
+                 "<Action Target=\"ANIM:b\" Type=\"RESTART\"/></Sensor>\n"
+                 "<Sensor Name=\"armed\"><Condition Target=\"SSR:late\" Event=\"ONSENSORACTIVE\"/>"
+                 "<Action Type=\"DOACTION\" Value=\"armed\"/></Sensor>\n"));
+    p->seek(20);
+    const auto seen = [&] {
+        std::string out;
+        for (const rt::HostAction& h : p->actions()) out += std::string(h.value) + "@" + std::to_string(static_cast<int>(h.tick)) + " ";
+        return out;
+    };
+    CHECK(seen() == "down@0 up@5 armed@7 down@15 ");
+    // A click restarts b (through "late"): it runs again at once, and ends 10 ticks later.
+    p->clear_actions();
+    p->post(rt::InputEvent::click, 0);
+    p->advance_ticks(12);
+    CHECK(seen() == "up@20 down@30 ");
+}
