@@ -44,8 +44,8 @@ namespace {
 using flatbuffers::uoffset_t;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-// A call's bound (begin): its sub-steps, and 4 events per sub-step, animation and sensor.
-constexpr std::uint64_t max_sub_steps = 100000;
+// A call's bound on events (begin): 4 per animation and sensor, and this many more.
+constexpr std::uint64_t max_more_events = 400000;
 
 double first_tick(const Anim& a) { return a.first; }
 
@@ -256,12 +256,12 @@ void evaluate(Player::State& s) {
 // The start of every call: the targets the last call wrote are unchanged
 // until written again (finish reports only what this call wrote).
 void begin(Player::State& s) {
-    // A bound on the sub-steps and events of a call keeps chains of events
-    // that feed each other (an animation of length 0 restarted by its own
-    // finish) finite and a call's cost bounded by the file's size: past
-    // either, the rest of the call's time is dropped, and the events still
-    // due wait for the next call.
-    s.events_left = 4 * (max_sub_steps + s.anims.size() + s.sensors.size());
+    // A bound on the events of a call keeps chains of events that feed each
+    // other (an animation of length 0 restarted by its own finish) finite
+    // and a call's cost bounded by the file's size: past it, the rest of the
+    // call's time is dropped, and the events still due wait for the next
+    // call. Every sub-step but the last takes an event, so it bounds them too.
+    s.events_left = max_more_events + 4 * (std::uint64_t{s.anims.size()} + s.sensors.size());
     for (std::size_t k = 0; k < s.written_count; ++k) s.targets[s.written[k]].changed = 0;
     s.written_count = 0;
     if (++s.call == 0) {  // after 2^32 calls: no target is marked written by the new call 1
@@ -374,7 +374,7 @@ void step(Player::State& s, double ticks) {
     double remaining = ticks;
     // Each sub-step ends at an event or the end; the call's bound (begin)
     // keeps chains of events that feed each other finite.
-    for (std::uint64_t pass = 0; pass < max_sub_steps && s.events_left > 0; ++pass) {
+    while (s.events_left > 0) {
         const double next = next_event(s);
         if (next - s.now < remaining) {
             remaining -= std::max(0.0, next - s.now);

@@ -412,7 +412,8 @@ void fire_event(Player::State& s, fb::Event event, fb::RefKind kind, std::int32_
 
 void run_due_actions(Player::State& s) {
     // The earliest due action first; equal times in the order they were queued.
-    while (s.pending_count > 0 && s.pending[0].due <= s.now) {
+    while (s.events_left > 0 && s.pending_count > 0 && s.pending[0].due <= s.now) {
+        --s.events_left;
         std::pop_heap(s.pending.begin(), s.pending.begin() + static_cast<std::ptrdiff_t>(s.pending_count), later);
         const Pending p = s.pending[--s.pending_count];
         const fb::Action* a = s.doc->sensors()->Get(p.sensor)->actions()->Get(p.action);

@@ -8,11 +8,12 @@
 //     channel per frame in forward playback (O(log keys) after a seek), and
 //     O(log n) per event in the call (an animation's delay running out, its
 //     start or end, a sensor arming, a delayed action).
-//   - A call takes at most 100 000 sub-steps (one per distinct event tick)
-//     and 4 x (100 000 + animations + sensors) events. Only chains of
-//     events that set each other off at one tick (an animation of length 0
-//     restarted by its own end) reach the bound; past it, the rest of the
-//     call's time is dropped and the events still due wait for the next call.
+//   - A call takes at most 400 000 + 4 x (animations + sensors) events
+//     (each a delay over, a start, an end, an arming, an action run or a
+//     level sensor judged). Only chains of events that set each other off
+//     (an animation of length 0 restarted by its own end) reach the bound;
+//     past it, the rest of the call's time is dropped and the events still
+//     due wait for the next call.
 //   - The Program must outlive the Player. A Player is not thread-safe; use
 //     one per thread (they may share the Program).
 //   - Time is in ticks of the Program (ticks_per_second). The clock starts at
