@@ -170,7 +170,7 @@ private:
     // animations(), which walks every channel's interpolator already.
     bool counts() {
         std::uint64_t sub_targets = 0, channels = 0, conditions = 0, actions = 0;
-        if (above(len(d_.targets()), "targets") || above(len(d_.animations()), "animations") ||
+        if (above(len(d_.targets()), "targets") || above(len(d_.animations()), "animations", max_frame_count) ||
             above(len(d_.sensors()), "sensors")) {
             return false;
         }
@@ -180,15 +180,15 @@ private:
             conditions += len(d_.sensors()->Get(u(i))->conditions());
             actions += len(d_.sensors()->Get(u(i))->actions());
         }
-        return !above(sub_targets, "sub-targets") && !above(channels, "channels (interpolators of animations and instances)") &&
+        return !above(sub_targets, "sub-targets") && !above(channels, "channels (interpolators of animations and instances)", max_frame_count) &&
                !above(conditions, "conditions") && !above(actions, "actions");
     }
 
-    // C1: whether `n` is above max_count (then failed, naming `what`).
-    bool above(std::uint64_t n, const char* what) {
-        if (n <= max_count) return false;
+    // C1: whether `n` is above `limit` (then failed, naming `what`).
+    bool above(std::uint64_t n, const char* what, std::uint32_t limit = max_count) {
+        if (n <= limit) return false;
         fail("C1: the program has %llu %s, more than the %u a player holds", static_cast<unsigned long long>(n), what,
-             max_count);
+             limit);
         return true;
     }
 
@@ -507,7 +507,7 @@ private:
                 return fail("A3: animation %zu has a negative instance_of", i);
             }
         }
-        if (above(switch_keys, "segment-switch keys (of SegSwitch channels)")) return false;
+        if (above(switch_keys, "segment-switch keys (of SegSwitch channels)", max_frame_count)) return false;
         // child_count, counted by walking each node's children (A1) without allocating:
         // children of i start at i + 1, each skipping its own subtree.
         for (std::size_t i = 0; i < n; ++i) {

@@ -1,13 +1,14 @@
 // hsfanim_bench: the in-process benchmarks of issue 7 (Google Benchmark).
 //
 //   hsfanim_bench [--benchmark_...] [--xml=LABEL=FILE.xml ...] [--hsfa=FILE.hsfa] [--rig=RIG.hsfa]
-//                 [--rig-limit=RIG.hsfa]
+//                 [--rig-limit=RIG.hsfa] [--rig-ends=ENDS.hsfa]
 //
 // Each group runs for the inputs given: --xml lint, compile and their libxml2
 // peer (lint_bench.cpp), --hsfa open against memcpy (open_bench.cpp), --rig
 // playback against streaming the keys (play_bench.cpp; RIG.hsfa is
 // hsfanim_rig's output, compiled), --rig-limit one frame of a rig at the
-// count limit (reliability.md §7 B.7). tests/bench/run gives all of them and
+// count limit and --rig-ends one call over the ends of as many animations
+// (hsfanim_rig --ends; reliability.md §7 B.7). tests/bench/run gives all of them and
 // turns the JSON into the table of docs/bench.md; CI runs each once on tiny
 // inputs (smoke_test.cmake). Figures are ratios to the peer in the same run,
 // never assertions.
@@ -25,7 +26,7 @@ namespace {
 
 constexpr const char* kUsage =
     "Usage: hsfanim_bench [--benchmark_...] [--xml=LABEL=FILE.xml ...] [--hsfa=FILE.hsfa] [--rig=RIG.hsfa]\n"
-    "                     [--rig-limit=RIG.hsfa]\n";
+    "                     [--rig-limit=RIG.hsfa] [--rig-ends=ENDS.hsfa]\n";
 
 }  // namespace
 
@@ -45,6 +46,8 @@ int main(int argc, char** argv) {
             inputs.rig = value("--rig=");
         } else if (a.starts_with("--rig-limit=")) {
             inputs.rig_limit = value("--rig-limit=");
+        } else if (a.starts_with("--rig-ends=")) {
+            inputs.rig_ends = value("--rig-ends=");
         } else {
             std::fprintf(stderr, "hsfanim_bench: unexpected argument '%s'\n%s", argv[i], kUsage);
             return 2;

@@ -16,7 +16,8 @@ struct Inputs {
     std::vector<Xml> xml;  // --xml=LABEL=FILE.xml, any number: lint, compile and the libxml2 peer
     std::string hsfa;      // --hsfa=FILE.hsfa: open against memcpy
     std::string rig;       // --rig=FILE.hsfa (hsfanim_rig, compiled): playback and the streaming floor
-    std::string rig_limit; // --rig-limit=FILE.hsfa: a rig of rt::max_count channels, one frame of it
+    std::string rig_limit; // --rig-limit=FILE.hsfa: a rig of rt::max_frame_count channels, one frame of it
+    std::string rig_ends;  // --rig-ends=FILE.hsfa: hsfanim_rig --ends, one call over every animation's end
 };
 
 /// The bytes of `path`; throws std::runtime_error naming it when it cannot be read.

@@ -8,9 +8,13 @@
 //     channel summed from memory in order; per_channel is the time of one
 //     channel's key pair (what a frame of forward playback reads), averaged.
 //   - play_frame_at_limit: play_forward on a rig of as many channels as a
-//     program may have (rt::max_count, on a third as many animations and
+//     program may have (rt::max_frame_count, on a third as many animations and
 //     targets): one frame of the most playback work a file can ask for
 //     (reliability.md §7 B.7), in milliseconds against a 60 Hz frame.
+//   - play_events_at_limit: on as many animations as a program may have,
+//     each ending at a tick of its own (hsfanim_rig --ends), one call from
+//     tick 0 past every end: an event per animation, each its own sub-step
+//     (the seek back to 0 before each call is not timed).
 // allocs_per_iteration counts the operator new calls of the Player's calls
 // in the timed loop (none are allowed while playing).
 #include <benchmark/benchmark.h>
@@ -160,6 +164,30 @@ void stream_keys(benchmark::State& state, const std::string& path) {
     state.counters["key_pairs"] = key_count / 2;
 }
 
+void play_events(benchmark::State& state, const std::string& path) {
+    Rig rig;
+    if (!open_rig(state, path, rig)) return;
+    auto player = rt::Player::create(*rig.program);
+    if (!player) {
+        fail(state, "Player::create ran out of memory");
+        return;
+    }
+    const double end = rig.program->animation_count() + 1.0;
+    std::uint64_t allocated = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        player->seek(0);
+        state.ResumeTiming();
+        const std::uint64_t before = allocations();
+        player->advance_ticks(end);
+        allocated += allocations() - before;
+        benchmark::DoNotOptimize(player->target(0).translation);
+    }
+    if (!player->animation(rig.program->animation_count() - 1).finished) fail(state, "the call did not reach every end");
+    report_player(state, rig.channels, allocated);
+    state.counters["events"] = rig.program->animation_count();
+}
+
 }  // namespace
 
 void register_play_benchmarks(const Inputs& inputs) {
@@ -170,6 +198,11 @@ void register_play_benchmarks(const Inputs& inputs) {
     }
     if (!inputs.rig_limit.empty()) {
         benchmark::RegisterBenchmark("play_frame_at_limit", play_forward, inputs.rig_limit)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    }
+    if (!inputs.rig_ends.empty()) {
+        benchmark::RegisterBenchmark("play_events_at_limit", play_events, inputs.rig_ends)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
     }

@@ -2,13 +2,17 @@
 // of three channels each (position, rotation, scale), as a character or a
 // crowd exports it; hsfanim_bench plays it compiled (tests/bench/run).
 //
-//   hsfanim_rig [--animations N] [--keys K] [-o FILE|-]
+//   hsfanim_rig [--animations N] [--keys K] [--ends] [-o FILE|-]
 //
 // Every animation has its own target and its own Timeline of K ticks (steps
 // of 2 to 4 ticks at 30 ticks per second), and Loop="1", so that forward
 // playback never runs out of keys. Keys are linear for position and scale and
 // slerped unit quaternions for rotation, values a smooth walk from a fixed
 // seed: the same request gives the same bytes. The document lints clean.
+//
+// --ends writes instead N animations of one position channel that each play
+// once and end at a tick of their own (animation a at tick a + 1), so that
+// one call over them all holds N events (reliability.md §7 B.7).
 #include <fmt/format.h>
 
 #include <cerrno>
@@ -23,7 +27,7 @@
 namespace {
 
 constexpr std::string_view kUsage =
-    "Usage: hsfanim_rig [--animations N] [--keys K] [-o FILE]\n"
+    "Usage: hsfanim_rig [--animations N] [--keys K] [--ends] [-o FILE]\n"
     "\n"
     "Writes an HSF animation document of N looping animations (default 10000),\n"
     "each with K keys (default 50) on a position, a rotation and a scale channel.\n"
@@ -33,6 +37,8 @@ constexpr std::string_view kUsage =
     "  -o, --output FILE   write to FILE (default, or '-': standard output)\n"
     "      --animations N  number of animations (targets), each of three channels\n"
     "      --keys K        keys per channel, at least 2\n"
+    "      --ends          instead, N animations of one position channel that\n"
+    "                      play once, animation a ending at tick a + 1\n"
     "\n"
     "Exit status: 0 written, 2 usage error, 3 the output could not be written.\n";
 
@@ -88,6 +94,17 @@ void write_rig(std::string& out, unsigned animations, unsigned keys) {
     out += "</Animdef>\n";
 }
 
+void write_ends(std::string& out, unsigned animations) {
+    out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Animdef TicksPerSecond=\"30\">\n";
+    for (unsigned a = 0; a < animations; ++a) {
+        out += fmt::format(
+            "  <Animation Name=\"end{}\" Target=\"SPATH:MODEL/rig/end{}\"><Timeline>0 {}</Timeline>"
+            "<PosInterpolator>[0 0 0] [1 0 0]</PosInterpolator></Animation>\n",
+            a, a, a + 1);
+    }
+    out += "</Animdef>\n";
+}
+
 int usage_error(const std::string& message) {
     std::fprintf(stderr, "hsfanim_rig: %s\nTry 'hsfanim_rig --help'.\n", message.c_str());
     return 2;
@@ -102,6 +119,7 @@ bool parse_count(std::string_view text, unsigned& out) {
 
 int main(int argc, char** argv) {
     unsigned animations = 10000, keys = 50;
+    bool ends = false;
     std::string output = "-";
     for (int i = 1; i < argc; ++i) {
         const std::string_view a = argv[i];
@@ -114,6 +132,8 @@ int main(int argc, char** argv) {
         } else if (a == "--animations" && !last) {
             if (!parse_count(argv[++i], animations) || animations == 0)
                 return usage_error("--animations needs a positive number");
+        } else if (a == "--ends") {
+            ends = true;
         } else if (a == "--keys" && !last) {
             if (!parse_count(argv[++i], keys) || keys < 2) return usage_error("--keys needs a number of at least 2");
         } else {
@@ -121,7 +141,11 @@ int main(int argc, char** argv) {
         }
     }
     std::string out;
-    write_rig(out, animations, keys);
+    if (ends) {
+        write_ends(out, animations);
+    } else {
+        write_rig(out, animations, keys);
+    }
     std::FILE* f = output == "-" ? stdout : std::fopen(output.c_str(), "wb");
     if (f == nullptr) {
         std::fprintf(stderr, "hsfanim_rig: cannot write %s: %s\n", output.c_str(), std::strerror(errno));

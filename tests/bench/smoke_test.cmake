@@ -14,9 +14,12 @@ run(${GENERATE} markup --size 20k -o ${WORK}/markup.xml)
 run(${HSFANIM} compile ${WORK}/keyframes.xml -o ${WORK}/keyframes.hsfa)
 run(${RIG} --animations 10 --keys 5 -o ${WORK}/rig.xml)
 run(${HSFANIM} compile ${WORK}/rig.xml -o ${WORK}/rig.hsfa)
+run(${RIG} --animations 10 --ends -o ${WORK}/ends.xml)
+run(${HSFANIM} compile ${WORK}/ends.xml -o ${WORK}/ends.hsfa)
 run(${BENCH} --benchmark_min_time=0 --benchmark_format=json --benchmark_out=${WORK}/bench.json
              --xml=keyframes=${WORK}/keyframes.xml --xml=markup=${WORK}/markup.xml
-             --hsfa=${WORK}/keyframes.hsfa --rig=${WORK}/rig.hsfa --rig-limit=${WORK}/rig.hsfa)
+             --hsfa=${WORK}/keyframes.hsfa --rig=${WORK}/rig.hsfa --rig-limit=${WORK}/rig.hsfa
+             --rig-ends=${WORK}/ends.hsfa)
 file(READ ${WORK}/bench.json json)
 string(JSON count LENGTH "${json}" benchmarks)
 set(names "")
@@ -32,7 +35,7 @@ foreach(i RANGE ${last})
 endforeach()
 foreach(expected lint/keyframes compile/keyframes lint_peer_xmlreader/keyframes lint/markup compile/markup
                  lint_peer_xmlreader/markup schema_compile open open_stage_crc open_stage_verifier open_peer_memcpy
-                 play_forward play_seek play_peer_stream_keys play_frame_at_limit)
+                 play_forward play_seek play_peer_stream_keys play_frame_at_limit play_events_at_limit)
   if(NOT "${expected}" IN_LIST names)
     message(FATAL_ERROR "hsfanim_bench ran no benchmark ${expected}; it ran: ${names}")
   endif()

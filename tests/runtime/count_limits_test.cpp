@@ -1,9 +1,10 @@
 // Invariant C1 (schema/hsfanim.fbs; reliability.md §7 B.7): what one Player
 // holds. Buffers built by hand whose vectors are offsets to one shared table,
 // so that a few MB name a million targets, animations, sensors, conditions,
-// actions or sub-targets, and a few hundred KB a thousand animations that
-// each play the same thousand interpolators. Each count opens at
-// rt::max_count and is refused one above it, with C1 named; the FlatBuffers
+// actions or sub-targets, and a few hundred KB hundreds of animations that
+// each play the same hundreds of interpolators. Each count opens at its
+// limit (rt::max_count, or rt::max_frame_count for animations, channels and
+// segment-switch keys) and is refused one above it, with C1 named; the FlatBuffers
 // verifier (size / 4 tables) passes every one of them, and before C1 the
 // sums were taken in 32 bits by Player::create.
 #include <doctest/doctest.h>
@@ -28,6 +29,7 @@ using Offsets = std::vector<flatbuffers::Offset<T>>;
 const fb::FormatVersion v1_2(1, 2);
 
 constexpr std::uint32_t kMax = rt::max_count;
+constexpr std::uint32_t kFrameMax = rt::max_frame_count;
 
 std::string refusal(const std::vector<std::uint8_t>& bytes) {
     rt::Error e;
@@ -157,32 +159,34 @@ std::vector<std::uint8_t> shared_paths(std::uint32_t n) {
     return test_support::sealed(b);
 }
 
-void check_c1(const std::vector<std::uint8_t>& bytes, const std::string& counted) {
-    CHECK(refusal(bytes) == "invariant: C1: the program has " + counted + ", more than the 1048576 a player holds");
+void check_c1(const std::vector<std::uint8_t>& bytes, const std::string& counted, std::uint32_t limit = kMax) {
+    CHECK(refusal(bytes) ==
+          "invariant: C1: the program has " + counted + ", more than the " + std::to_string(limit) + " a player holds");
 }
 
 }  // namespace
 
-TEST_CASE("count limits: rt::max_count is 2^20") {
+TEST_CASE("count limits: rt::max_count is 2^20, rt::max_frame_count 2^17") {
     CHECK(kMax == 1048576);
+    CHECK(kFrameMax == 131072);
 }
 
 TEST_CASE("count limits: animations that share their interpolators count every channel (C1)") {
-    CHECK(refusal(channels(1024, 1024)) == "opens");
-    check_c1(channels(1025, 1024), "1049600 channels (interpolators of animations and instances)");
+    CHECK(refusal(channels(512, 256)) == "opens");
+    check_c1(channels(513, 256), "131328 channels (interpolators of animations and instances)", kFrameMax);
     // 65537 x 65536 channels wrap a 32-bit sum to 65536: refused in 64 bits, before any pass walks them.
-    check_c1(channels(65537, 65536), "4295032832 channels (interpolators of animations and instances)");
+    check_c1(channels(65537, 65536), "4295032832 channels (interpolators of animations and instances)", kFrameMax);
 }
 
 TEST_CASE("count limits: a player of the most channels a program may have") {
-    const std::vector<std::uint8_t> bytes = channels(1024, 1024);
+    const std::vector<std::uint8_t> bytes = channels(512, 256);
     rt::Error e;
     const auto program = rt::Program::open(bytes.data(), bytes.size(), &e);
     REQUIRE(program);
     auto player = rt::Player::create(*program);
     REQUIRE(player);
     player->advance_ticks(5);
-    for (const std::uint32_t a : {0U, 1023U}) {
+    for (const std::uint32_t a : {0U, 511U}) {
         CHECK(player->animation(a).running);
         CHECK(player->animation(a).position == doctest::Approx(5));
     }
@@ -196,8 +200,8 @@ TEST_CASE("count limits: targets and sub-targets (C1)") {
 }
 
 TEST_CASE("count limits: animations (C1)") {
-    CHECK(refusal(animations(kMax)) == "opens");
-    check_c1(animations(kMax + 1), "1048577 animations");
+    CHECK(refusal(animations(kFrameMax)) == "opens");
+    check_c1(animations(kFrameMax + 1), "131073 animations", kFrameMax);
 }
 
 TEST_CASE("count limits: sensors, conditions and actions (C1)") {
@@ -209,8 +213,8 @@ TEST_CASE("count limits: sensors, conditions and actions (C1)") {
 }
 
 TEST_CASE("count limits: the keys of SegSwitch channels, which each frame walks, are counted (C1)") {
-    CHECK(refusal(segment_switches(1024, 1024)) == "opens");
-    check_c1(segment_switches(1024, 1025), "1049600 segment-switch keys (of SegSwitch channels)");
+    CHECK(refusal(segment_switches(512, 256)) == "opens");
+    check_c1(segment_switches(512, 257), "131584 segment-switch keys (of SegSwitch channels)", kFrameMax);
 }
 
 TEST_CASE("count limits: a player of many targets that share SPATHs, clicked") {

@@ -105,7 +105,7 @@ public:
 private:
     const model::Animdef& root_node() const { return doc_.animdef; }
 
-    // What a player holds (check::kMaxPlayerCount, rt::max_count): the
+    // What a player holds (check::kMaxPlayerCount and kMaxFrameCount, rt::max_count and max_frame_count): the
     // checker's LIMIT_COUNT, refused here when that error was ignored.
     void counts() {
         for (const check::CountExcess& e : check::player_count_excesses(doc_, resolved_)) {

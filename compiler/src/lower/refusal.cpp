@@ -18,6 +18,8 @@ static_assert(hsfanim::check::kMaxTime == hsfanim::rt::max_time && hsfanim::chec
               "check::kMaxTime and kMaxLoop must be rt::max_time, the largest time and Loop runtime-min opens");
 static_assert(hsfanim::check::kMaxPlayerCount == hsfanim::rt::max_count,
               "check::kMaxPlayerCount and rt::max_count must be equal");
+static_assert(hsfanim::check::kMaxFrameCount == hsfanim::rt::max_frame_count,
+              "check::kMaxFrameCount and rt::max_frame_count must be equal");
 
 namespace hsfanim::lower {
 

@@ -32,18 +32,20 @@ namespace hsfanim::check {
 namespace {
 
 constexpr std::uint64_t kLimit = static_cast<std::uint64_t>(kMaxPlayerCount);
+constexpr std::uint64_t kFrameLimit = static_cast<std::uint64_t>(kMaxFrameCount);
 
 // Counts items one at a time and remembers the node that went past the limit.
 struct Counter {
     const char* what;
+    std::uint64_t limit = kLimit;
     std::uint64_t n = 0;
     const model::Node* past = nullptr;
     void add(std::uint64_t k, const model::Node& node) {
-        if (n <= kLimit && n + k > kLimit) past = &node;
+        if (n <= limit && n + k > limit) past = &node;
         n += k;
     }
     void excess_to(std::vector<CountExcess>& out) const {
-        if (past != nullptr) out.push_back({n, what, past->at, past->path});
+        if (past != nullptr) out.push_back({n, what, limit, past->at, past->path});
     }
 };
 
@@ -76,18 +78,19 @@ void count_targets(const model::Document& doc, const Resolved& resolved, std::ve
     std::unordered_set<std::string_view> distinct;
     for_each_descriptor(doc, resolved, [&](std::string_view text) { distinct.insert(text); });
     const std::uint64_t n = root.target_objects.size() + distinct.size();
-    if (n > kLimit) out.push_back({n, "targets", root.at, root.path});
+    if (n > kLimit) out.push_back({n, "targets", kLimit, root.at, root.path});
 }
 
 }  // namespace
 
 std::vector<std::string> CountExcess::args() const {
-    return {std::to_string(count), what, std::to_string(kLimit)};
+    return {std::to_string(count), what, std::to_string(limit)};
 }
 
 std::vector<CountExcess> player_count_excesses(const model::Document& doc, const Resolved& resolved) {
     const model::Animdef& root = doc.animdef;
-    Counter animations{"animations"}, channels{"channels"}, switch_keys{"segment-switch keys"},
+    Counter animations{"animations", kFrameLimit}, channels{"channels", kFrameLimit},
+        switch_keys{"segment-switch keys", kFrameLimit},
         sub_targets{"sub-targets"}, sensors{"sensors"}, conditions{"conditions"}, actions{"actions"};
     for (const ResolvedAnimation& a : resolved.animations) {
         animations.add(1, *a.node);

@@ -1,6 +1,7 @@
 // Limit rule C1 (check.h): no more animations, channels, targets,
 // sub-targets, sensors, conditions or actions than a player holds
-// (kMaxPlayerCount, 2^20 each), LIMIT_COUNT. The counts, and what each
+// (kMaxFrameCount, 2^17, for animations, channels and segment-switch keys;
+// kMaxPlayerCount, 2^20, for the others), LIMIT_COUNT. The counts, and what each
 // counts, are in player_counts.cpp: the compiler's lowering refuses the same.
 #include "hsfanim/check/player_counts.h"
 #include "rules.h"

@@ -56,19 +56,24 @@ inline constexpr float max_tcb = 10.0F;
 /// Whether `v` is within max_tcb (false for NaN and infinities).
 [[nodiscard]] constexpr bool tcb_in_range(float v) { return v >= -max_tcb && v <= max_tcb; }
 
-/// The most targets, sub-targets (of all targets), animations, channels
-/// (the interpolators of every animation, an instance counting its
-/// source's), segment-switch keys (the keys of every SegSwitch channel: each
-/// frame sets the visibility of every segment they name), sensors,
-/// conditions and actions (of all sensors) a program may have, each (2^20).
-/// A Player's state, sized once in Player::create, and one frame's work grow
-/// with them; the FlatBuffers verifier bounds only the
-/// vectors' sizes (and by the file's size), not these sums. Program::open
-/// refuses a file above any of them (invariant C1). hsfanim/check/limits.h's
-/// kMaxPlayerCount is the same (a static_assert in
-/// compiler/src/lower/refusal.cpp keeps them equal), so lint reports it
+/// The most targets, sub-targets (of all targets), sensors, conditions and
+/// actions (of all sensors) a program may have, each (2^20); and the most
+/// animations, channels (the interpolators of every animation, an instance
+/// counting its source's) and segment-switch keys (the keys of every
+/// SegSwitch channel: each frame sets the visibility of every segment they
+/// name), each (max_frame_count, 2^17).
+/// A Player's state, sized once in Player::create, grows with all of them,
+/// and one frame's work with the second three: at 2^17 channels a frame
+/// takes about 8 ms on the 2-core CI machine (tests/bench play_frame_at_limit),
+/// so that every file that opens plays at 60 Hz (reliability.md §7 B.7).
+/// The FlatBuffers verifier bounds only the vectors' sizes (and by the
+/// file's size), not these sums. Program::open refuses a file above any of
+/// them (invariant C1). hsfanim/check/limits.h's kMaxPlayerCount and
+/// kMaxFrameCount are the same (static_asserts in
+/// compiler/src/lower/refusal.cpp keep them equal), so lint reports them
 /// first (LIMIT_COUNT).
 inline constexpr std::uint32_t max_count = std::uint32_t{1} << 20;
+inline constexpr std::uint32_t max_frame_count = std::uint32_t{1} << 17;
 
 /// The format version this runtime plays (major) and was written against (minor).
 inline constexpr std::uint16_t known_major = 1;

@@ -55,10 +55,10 @@
 //                                                              VALUE_NOT_NUMBER, TICK_RANGE
 //   E4 sensors that can fire ................................ SENSOR_NO_CONDITION, SENSOR_TWO_EDGES
 //  limits     (rules_limits.cpp)
-//   C1 at most 2^20 animations, channels (instances count
-//      their source's interpolators), segment-switch keys,
-//      targets, sub-targets, sensors, conditions and actions:
-//      what a player holds .................................. LIMIT_COUNT
+//   C1 at most 2^17 animations, channels (instances count
+//      their source's interpolators) and segment-switch keys,
+//      at most 2^20 targets, sub-targets, sensors, conditions
+//      and actions: what a player holds ..................... LIMIT_COUNT
 //  hoops      (rules_hoops.cpp; only with CheckOptions::hoops)
 //   H1 portability: HOOPS_IGNORED, HOOPS_PLAYS_DIFFERENTLY, HOOPS_UNREADABLE
 //

@@ -41,11 +41,14 @@ inline constexpr std::int64_t kMaxLoop = kMaxTime;
     return std::to_string(above);
 }
 
-/// The most animations, channels, segment-switch keys, targets, sub-targets,
-/// sensors, conditions and actions a document may have, each (2^20): what one runtime-min Player
-/// holds (rt::max_count, which a static_assert in
-/// compiler/src/lower/refusal.cpp keeps equal). Above: LIMIT_COUNT.
+/// The most targets, sub-targets, sensors, conditions and actions a document
+/// may have, each (2^20), and the most animations, channels and
+/// segment-switch keys, each (2^17, which one frame's work grows with): what
+/// one runtime-min Player holds (rt::max_count and rt::max_frame_count, which
+/// static_asserts in compiler/src/lower/refusal.cpp keep equal). Above:
+/// LIMIT_COUNT.
 inline constexpr std::int64_t kMaxPlayerCount = std::int64_t{1} << 20;
+inline constexpr std::int64_t kMaxFrameCount = std::int64_t{1} << 17;
 
 /// The largest magnitude of a key value: every number of a key of Pos,
 /// Trail, Scale, Color, AxisRot (degrees) and Matrix, and of a TargetObject's
