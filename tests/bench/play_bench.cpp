@@ -59,6 +59,13 @@ bool open_rig(benchmark::State& state, const std::string& path, Rig& rig) {
     return true;
 }
 
+// A Player of the rig; on failure skips the benchmark and returns none.
+std::optional<rt::Player> player_of(benchmark::State& state, const Rig& rig) {
+    auto player = rt::Player::create(*rig.program);
+    if (!player) fail(state, "Player::create ran out of memory");
+    return player;
+}
+
 // per_channel: the time of one iteration divided by `channels` (in seconds).
 void per_channel(benchmark::State& state, double channels) {
     state.counters["per_channel"] =
@@ -77,11 +84,8 @@ template <class Call>
 void play(benchmark::State& state, const std::string& path, Call call) {
     Rig rig;
     if (!open_rig(state, path, rig)) return;
-    auto player = rt::Player::create(*rig.program);
-    if (!player) {
-        fail(state, "Player::create ran out of memory");
-        return;
-    }
+    auto player = player_of(state, rig);
+    if (!player) return;
     std::uint64_t allocated = 0;
     std::size_t i = 0;
     for (auto _ : state) {
@@ -167,11 +171,8 @@ void stream_keys(benchmark::State& state, const std::string& path) {
 void play_events(benchmark::State& state, const std::string& path) {
     Rig rig;
     if (!open_rig(state, path, rig)) return;
-    auto player = rt::Player::create(*rig.program);
-    if (!player) {
-        fail(state, "Player::create ran out of memory");
-        return;
-    }
+    auto player = player_of(state, rig);
+    if (!player) return;
     const double end = rig.program->animation_count() + 1.0;
     std::uint64_t allocated = 0;
     for (auto _ : state) {
