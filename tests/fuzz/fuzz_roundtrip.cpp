@@ -11,11 +11,14 @@
 // each a trap:
 //   - the document lints without errors and lowers (it is valid by construction);
 //   - the binary opens, and every target the model names is in it;
-//   - at every key tick, at a fuzzer-chosen fraction of every segment (an
-//     input byte / 256: 128 is half-way) and after the end, each channel's
-//     state equals what the model fixes (roundtrip_model.h: keys, linear and SLERP segments,
-//     discrete holds) within float tolerance (plus the quantization bound),
-//     and channels no animation drives keep their defaults.
+//   - at every key tick, at a fuzzer-chosen fraction (an input byte / 256:
+//     128 is half-way) of every segment in which the model fixes the value
+//     of a track (one fraction per segment for the tracks of an animation
+//     with as many keys), and after the end, each channel's state equals
+//     what the model fixes (roundtrip_model.h: keys, linear and SLERP
+//     segments, discrete holds) within float tolerance (plus the
+//     quantization bound), and channels no animation drives keep their
+//     defaults.
 // Each animation is compared at its own samples (and all after the end);
 // nested animations only while every ancestor still runs.
 // FUZZ_ROUNDTRIP_PRINT=1 in the environment prints each input's document.
@@ -50,13 +53,14 @@ namespace rtp = hsfanim::fuzz::roundtrip;
 
 struct Sampled {
     const rtp::Animation* animation;
-    double until;  // compared at ticks <= until: the end of its ancestors
+    double until;              // compared at ticks <= until: the end of its ancestors
+    std::uint32_t target = 0;  // the Program's target it drives
 };
 
 void flatten(const rtp::Animation& a, double until, std::vector<Sampled>& out) {
     double end = 0;
     for (const rtp::Track& t : a.tracks) end = std::max(end, rtp::track_end(a, t));
-    out.push_back({&a, until});
+    out.push_back({&a, until, 0});
     for (const rtp::Animation& child : a.children) flatten(child, std::min(until, end), out);
 }
 
@@ -130,7 +134,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const rtp::Document doc = rtp::generate(data + 1, size - 1);
     const std::string xml = rtp::write_xml(doc);
     // To see what an input stands for: FUZZ_ROUNDTRIP_PRINT=1 fuzz_roundtrip INPUT
-    if (std::getenv("FUZZ_ROUNDTRIP_PRINT") != nullptr) std::fputs(xml.c_str(), stdout);
+    static const bool print = std::getenv("FUZZ_ROUNDTRIP_PRINT") != nullptr;
+    if (print) std::fputs(xml.c_str(), stdout);
 
     hsfanim::diag::DiagnosticSink sink;
     const auto model = hsfanim::model::load(xml, "roundtrip.xml", hsfanim::model::LoadOptions{}, sink);
@@ -155,21 +160,39 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!program) std::fprintf(stderr, "fuzz_roundtrip: the runtime refuses the binary: %s\n", error.message);
     HSFANIM_FUZZ_CHECK(program.has_value());
 
-    std::map<std::string, std::uint32_t> index;  // target path -> the Program's target
+    // The Program's target of each document target, looked up once (not per sample).
+    std::map<std::string, std::uint32_t, std::less<>> index;  // target path -> the Program's target
     for (std::uint32_t t = 0; t < program->target_count(); ++t) {
         char path[256];
         const std::size_t n = program->target_path(t, path, sizeof path);
-        index[std::string(path, std::min(n, sizeof path - 1))] = t;
+        index.emplace(std::string(path, std::min(n, sizeof path - 1)), t);
     }
     std::vector<Sampled> animations;
     for (const rtp::Animation& a : doc.animations) flatten(a, 1e300, animations);
+    for (Sampled& s : animations) {
+        const auto it = index.find(doc.targets[s.animation->target]);
+        HSFANIM_FUZZ_CHECK(it != index.end());
+        s.target = it->second;
+    }
 
-    // The samples: each animation at its own key ticks and at one chosen
+    // The samples: each animation at its own key ticks, at one chosen
     // fraction of each of its segments (the next input byte / 256, so the
     // half-way point too), and every animation after the end of all. An
     // animation is compared at its own samples only: comparing every one at
     // every other's ticks made the work grow with the square of the document
     // and sampled nothing the format fixes more often.
+    //   The tracks of one animation with as many keys (n or 2 n) share their
+    // segments, and they share the fraction too: one step compares them all.
+    // Each channel's segment value comes from its own two keys and its own
+    // kind (roundtrip_model.h), so a fraction of its own would check the same
+    // formula at another point of the same segment, nothing a shared one
+    // cannot catch; the fractions still differ from segment to segment and
+    // input to input. A fraction sample where none of those tracks has a
+    // value the model fixes (every one of them in a t or b segment there, or
+    // a half-turn SLERP) compares nothing of them, so it is not played: it
+    // was 40 % of the fraction samples. Key ticks are all kept: each one is
+    // the only check of its key's value (and of its quantization), and of
+    // the lookup at the boundary of two segments.
     struct Sample {
         double tick;
         std::size_t animation;  // into `animations`; all of them: kAll
@@ -182,15 +205,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::size_t choice = 0;
     for (std::size_t i = 0; i < animations.size(); ++i) {
         const rtp::Animation& a = *animations[i].animation;
-        for (const rtp::Track& t : a.tracks) {
-            for (std::size_t j = 0; j < t.keys.size(); ++j) {
-                const double at = rtp::key_tick(a.timeline, t.keys.size(), j);
+        for (std::size_t first = 0; first < a.tracks.size(); ++first) {
+            const std::size_t m = a.tracks[first].keys.size();
+            bool seen = false;  // an earlier track with m keys did these ticks
+            for (std::size_t t = 0; t < first; ++t) seen = seen || a.tracks[t].keys.size() == m;
+            if (seen) continue;
+            for (std::size_t j = 0; j < m; ++j) {
+                const double at = rtp::key_tick(a.timeline, m, j);
                 samples.push_back({at, i});
                 last = std::max(last, at);
-                if (j + 1 == t.keys.size()) continue;
-                const double next = rtp::key_tick(a.timeline, t.keys.size(), j + 1);
-                const double u = data[choice++ % size] / 256.0;
-                samples.push_back({at + u * (next - at), i});
+                if (j + 1 == m) continue;
+                const double next = rtp::key_tick(a.timeline, m, j + 1);
+                const double tick = at + data[choice++ % size] / 256.0 * (next - at);
+                bool fixed = false;
+                for (std::size_t t = first; t < a.tracks.size() && !fixed; ++t)
+                    fixed = a.tracks[t].keys.size() == m && rtp::expected(a, a.tracks[t], tick).has_value();
+                if (fixed) samples.push_back({tick, i});
             }
         }
     }
@@ -204,9 +234,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     HSFANIM_FUZZ_CHECK(player.has_value());
     const auto check_one = [&](const Sampled& s, double tick) {
         if (tick > s.until) return;
-        const auto it = index.find(doc.targets[s.animation->target]);
-        HSFANIM_FUZZ_CHECK(it != index.end());
-        compare(xml, *s.animation, player->target(it->second), tick, bound);
+        compare(xml, *s.animation, player->target(s.target), tick, bound);
     };
     // The samples [first, end) share one tick.
     const auto check_at = [&](std::size_t first, std::size_t end) {
@@ -238,10 +266,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // every sample cost as much as the rest of the input together).
     std::vector<double> seeks = {samples.back().tick};
     for (std::size_t i = 0; i < animations.size(); ++i) {
-        std::vector<double> own;
-        for (const Sample& s : samples)
-            if (s.animation == i) own.push_back(s.tick);
-        if (!own.empty()) seeks.push_back(own[data[choice++ % size] % own.size()]);
+        std::size_t own = 0;
+        for (const Sample& s : samples) own += s.animation == i ? 1 : 0;
+        if (own == 0) continue;
+        std::size_t pick = data[choice++ % size] % own;
+        for (const Sample& s : samples) {
+            if (s.animation != i) continue;
+            if (pick == 0) {
+                seeks.push_back(s.tick);
+                break;
+            }
+            --pick;
+        }
     }
     std::sort(seeks.begin(), seeks.end(), std::greater<>());
     seeks.erase(std::unique(seeks.begin(), seeks.end()), seeks.end());

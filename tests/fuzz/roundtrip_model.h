@@ -104,8 +104,12 @@ inline std::optional<Expected> expected(const Animation& a, const Track& t, doub
     };
     if (tick <= key_tick(a.timeline, m, 0)) return copy(0);
     if (tick >= key_tick(a.timeline, m, m - 1)) return copy(m - 1);
-    std::size_t j = 0;
-    while (key_tick(a.timeline, m, j + 1) <= tick) ++j;
+    // The segment [j, j + 1) holding the tick: key ticks increase with j.
+    std::size_t j = 0, above = m - 1;  // key_tick(j) < tick < key_tick(above)
+    while (above - j > 1) {
+        const std::size_t mid = j + (above - j) / 2;
+        (key_tick(a.timeline, m, mid) <= tick ? j : above) = mid;
+    }
     const double t0 = key_tick(a.timeline, m, j);
     if (tick == t0) return copy(j);
     const double u = (tick - t0) / (key_tick(a.timeline, m, j + 1) - t0);
