@@ -31,6 +31,7 @@
 #include "quantize.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -67,9 +68,30 @@ std::uint32_t stride_of(Kind k) {
 struct Track {
     const std::vector<float>& values;
     std::uint32_t keys = 0;
-    std::uint32_t stride = 0;
+    std::uint32_t stride = 0;  // at most 4
     bool quat = false;
+    // Each component's smallest and largest value (vectors only), found once
+    // for all the candidate bit counts: scanning every key for each of up to
+    // 16 candidates was most of the time of the candidates ruled out at
+    // their first keys.
+    std::array<float, 4> lo{}, hi{};
 };
+
+Track track_of(const PlanInterpolator& ip) {
+    Track t{ip.values, ip.key_count, stride_of(ip.kind), ip.kind == Kind::QuatRot};
+    if (t.quat) return t;
+    for (std::uint32_t c = 0; c < t.stride; ++c) {
+        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+        for (std::uint32_t k = 0; k < t.keys; ++k) {
+            const float v = t.values[std::size_t{k} * t.stride + c];
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        t.lo[c] = lo;
+        t.hi[c] = hi;
+    }
+    return t;
+}
 
 struct Encoding {
     unsigned bits = 0;
@@ -116,13 +138,10 @@ double component_error(const float* exact, const float* decoded, std::uint32_t n
 bool ranges(const Track& t, unsigned bits, std::vector<float>& min, std::vector<float>& step) {
     const std::uint32_t top = (1U << bits) - 1U;
     const double levels = top;
+    min.reserve(t.stride);
+    step.reserve(t.stride);
     for (std::uint32_t c = 0; c < t.stride; ++c) {
-        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-        for (std::uint32_t k = 0; k < t.keys; ++k) {
-            const float v = t.values[std::size_t{k} * t.stride + c];
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-        }
+        const float lo = t.lo[c], hi = t.hi[c];
         const double range = double{hi} - double{lo};
         float s = 0;
         if (range > 0) {
@@ -287,7 +306,7 @@ void quantize(Plan& plan, const QuantizeOptions& options, std::vector<TrackRepor
     for (std::size_t i = 0; i < plan.interpolators.size(); ++i) {
         PlanInterpolator& ip = plan.interpolators[i];
         if (!eligible(ip.kind)) continue;
-        const Track t{ip.values, ip.key_count, stride_of(ip.kind), ip.kind == Kind::QuatRot};
+        const Track t = track_of(ip);
         TrackReport r;
         r.interpolator = static_cast<std::uint32_t>(i);
         r.animation = names[i];
