@@ -374,11 +374,20 @@ struct Frame {
     std::vector<std::pair<std::string, std::uint32_t>> child_counts;
 
     std::string child_path(const std::string& child) {
-        for (auto& [n, c] : child_counts) {
-            if (n == child) return path + "/" + child + "[" + std::to_string(++c) + "]";
+        std::uint32_t nth = 1;
+        const auto seen = std::find_if(child_counts.begin(), child_counts.end(),
+                                       [&](const auto& count) { return count.first == child; });
+        if (seen != child_counts.end()) {
+            nth = ++seen->second;
+        } else {
+            child_counts.emplace_back(child, 1);
         }
-        child_counts.emplace_back(child, 1);
-        return path + "/" + child + "[1]";
+        // Built in place: one allocation per element, not one per piece.
+        const std::string index = std::to_string(nth);
+        std::string out;
+        out.reserve(path.size() + child.size() + index.size() + 3);
+        out.append(path).append("/").append(child).append("[").append(index).append("]");
+        return out;
     }
 };
 
