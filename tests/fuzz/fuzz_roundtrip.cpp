@@ -131,7 +131,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The first byte: exact keys, or quantized within one of three bounds.
     static const double bounds[] = {0, 0, 0.001, 0.01, 0.1};
     const double bound = bounds[data[0] % 5];
-    const rtp::Document doc = rtp::generate(data + 1, size - 1);
+    // FUZZ_ROUNDTRIP_ANIMATIONS=8: documents of up to 8 animations, not 4
+    // (roundtrip_generate.h), for tests/fuzz/speed's inputs of other targets.
+    static const std::size_t most = [] {
+        const char* n = std::getenv("FUZZ_ROUNDTRIP_ANIMATIONS");
+        return n != nullptr && std::atoi(n) > 0 ? static_cast<std::size_t>(std::atoi(n)) : rtp::kMaxAnimations;
+    }();
+    const rtp::Document doc = rtp::generate(data + 1, size - 1, most);
     const std::string xml = rtp::write_xml(doc);
     // To see what an input stands for: FUZZ_ROUNDTRIP_PRINT=1 fuzz_roundtrip INPUT
     static const bool print = std::getenv("FUZZ_ROUNDTRIP_PRINT") != nullptr;

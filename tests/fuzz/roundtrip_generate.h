@@ -18,7 +18,17 @@
 
 namespace hsfanim::fuzz::roundtrip {
 
-inline constexpr std::size_t kMaxAnimations = 8;
+// At most 4 animations: enough for every structure the model tells apart (a
+// root, a child, a grandchild and a sibling or second root; each with its
+// own channels, kinds, key counts and target by path or TargetObject). The
+// checks are per animation, and each further one repeats them on one more
+// target while every step plays all of them, so the work grew with the square
+// of the count: with 8 the median 4 KB input made 3.4 KB of XML (6.7 KB at
+// most; with 4, 2.2 KB and 4 KB, the size of the other targets' inputs), and
+// the target ran 1.4 times fewer inputs per CPU-second than with 4
+// for 0.5-0.9 % more edges (of 5 800) at the end of a 20 s run
+// (tests/fuzz/README.md, "Speed").
+inline constexpr std::size_t kMaxAnimations = 4;
 inline constexpr int kMaxDepth = 3;
 inline constexpr std::size_t kMaxTicks = 6;
 
@@ -79,7 +89,7 @@ inline Key make_key(Choices& c, Channel channel) {
     return k;
 }
 
-inline Animation make_animation(Choices& c, Document& doc, std::size_t& count, int depth) {
+inline Animation make_animation(Choices& c, Document& doc, std::size_t& count, std::size_t most, int depth) {
     Animation a;
     a.name = "a" + std::to_string(count++);
     a.target = static_cast<std::uint32_t>(doc.targets.size());
@@ -103,13 +113,15 @@ inline Animation make_animation(Choices& c, Document& doc, std::size_t& count, i
     }
     if (depth < kMaxDepth) {
         const unsigned children = c.pick(3);
-        for (unsigned i = 0; i < children && count < kMaxAnimations; ++i)
-            a.children.push_back(make_animation(c, doc, count, depth + 1));
+        for (unsigned i = 0; i < children && count < most; ++i)
+            a.children.push_back(make_animation(c, doc, count, most, depth + 1));
     }
     return a;
 }
 
-inline Document generate(const std::uint8_t* data, std::size_t size) {
+/// The document of `data`, with at most `most` animations (tests/fuzz/speed
+/// prints larger ones, of up to 8, for the other targets' inputs).
+inline Document generate(const std::uint8_t* data, std::size_t size, std::size_t most = kMaxAnimations) {
     Choices c(data, size);
     Document doc;
     doc.ticks_per_second = 1 + c.pick(60);
@@ -117,8 +129,8 @@ inline Document generate(const std::uint8_t* data, std::size_t size) {
     doc.separator = separators[c.pick(4)];
     std::size_t count = 0;
     const unsigned roots = 1 + c.pick(3);
-    for (unsigned i = 0; i < roots && count < kMaxAnimations; ++i)
-        doc.animations.push_back(make_animation(c, doc, count, 1));
+    for (unsigned i = 0; i < roots && count < most; ++i)
+        doc.animations.push_back(make_animation(c, doc, count, most, 1));
     return doc;
 }
 
