@@ -222,13 +222,16 @@ void put_quat(const float* v, unsigned bits, std::vector<std::uint8_t>& out, std
     }
 }
 
-// The track at `bits` bits, or nullopt: some key decodes beyond `limit`
-// (then `representable` stays as it was), or the range does not fit
-// (`representable` is left false).
-std::optional<Encoding> encode(const Track& t, unsigned bits, double limit, bool& representable) {
-    Encoding e;
+// The track at `bits` bits in `e`, or false: some key decodes beyond
+// `limit` (then `representable` stays as it was), or the range does not fit
+// (`representable` is left false). `e` is overwritten, so that the
+// candidates of one track reuse its vectors.
+bool encode(const Track& t, unsigned bits, double limit, bool& representable, Encoding& e) {
     e.bits = bits;
-    if (!t.quat && !ranges(t, bits, e.min, e.step)) return std::nullopt;
+    e.min.clear();
+    e.step.clear();
+    e.error = 0;
+    if (!t.quat && !ranges(t, bits, e.min, e.step)) return false;
     representable = true;
     const std::uint64_t record = rt::quant_record_bits(t.quat, t.stride, bits);
     e.packed.assign(static_cast<std::size_t>((t.keys * record + 7) / 8), 0);
@@ -250,10 +253,10 @@ std::optional<Encoding> encode(const Track& t, unsigned bits, double limit, bool
         }
         reader.read(k, decoded);
         const double error = t.quat ? angle_degrees(v, decoded) : component_error(v, decoded, t.stride);
-        if (!(error <= limit)) return std::nullopt;
+        if (!(error <= limit)) return false;
         e.error = std::max(e.error, error);
     }
-    return e;
+    return true;
 }
 
 std::size_t round4(std::size_t n) {
@@ -303,6 +306,7 @@ std::vector<std::string> owners(const Plan& plan) {
 void quantize(Plan& plan, const QuantizeOptions& options, std::vector<TrackReport>& tracks) {
     const std::vector<std::string> names = owners(plan);
     const unsigned bits = std::clamp(options.bits, 1U, kMaxBits);
+    Encoding scratch;  // every candidate of every track, until one is kept
     for (std::size_t i = 0; i < plan.interpolators.size(); ++i) {
         PlanInterpolator& ip = plan.interpolators[i];
         if (!eligible(ip.kind)) continue;
@@ -327,12 +331,14 @@ void quantize(Plan& plan, const QuantizeOptions& options, std::vector<TrackRepor
         double limit = kInfinity;
         if (options.max_error) {
             limit = *options.max_error;
-        } else if (auto at_cap = encode(t, cap, kInfinity, representable)) {
-            limit = at_cap->error;
+        } else if (encode(t, cap, kInfinity, representable, scratch)) {
+            limit = scratch.error;
         }
         std::optional<Encoding> best;
         if (options.max_error || representable) {
-            for (unsigned b = low; b <= cap && !best; ++b) best = encode(t, b, limit, representable);
+            for (unsigned b = low; b <= cap && !best; ++b) {
+                if (encode(t, b, limit, representable, scratch)) best = std::move(scratch);
+            }
         }
         if (!best) {
             r.outcome =
