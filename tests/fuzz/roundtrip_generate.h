@@ -108,6 +108,7 @@ inline Animation make_animation(Choices& c, Document& doc, std::size_t& count, s
         t.channel = static_cast<Channel>(ch);
         t.default_kind = pick_kind(c, t.channel);
         const std::size_t keys = ticks * (1 + c.pick(2));  // n or 2 n
+        t.keys.reserve(keys);
         for (std::size_t j = 0; j < keys; ++j) t.keys.push_back(make_key(c, t.channel));
         a.tracks.push_back(std::move(t));
     }

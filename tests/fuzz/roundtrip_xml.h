@@ -38,36 +38,42 @@ inline void number(std::string& out, double v) {
 }
 
 inline void write_track(std::string& out, const Document& doc, const Track& t, const std::string& indent) {
+    // Appended piece by piece: no temporary strings.
     const char* name = element(t.channel);
-    out += indent + "<" + name + " Name=\"" + name + "\"";
-    if (t.default_kind) out += std::string(" Modifiers=\"") + modifier(*t.default_kind) + "\"";
+    out.append(indent).append("<").append(name).append(" Name=\"").append(name).append("\"");
+    if (t.default_kind) out.append(" Modifiers=\"").append(modifier(*t.default_kind)).append("\"");
     out += ">";
     const int components = t.channel == Channel::rotation ? 4 : 3;
     for (std::size_t j = 0; j < t.keys.size(); ++j) {
         if (j > 0) out += doc.separator;
         out += "[";
-        if (t.keys[j].kind) out += std::string(modifier(*t.keys[j].kind)) + " ";
+        if (t.keys[j].kind) out.append(modifier(*t.keys[j].kind)).append(" ");
         for (int i = 0; i < components; ++i) {
             if (i > 0) out += " ";
             number(out, t.keys[j].v[i]);
         }
         out += "]";
     }
-    out += std::string("</") + name + ">\n";
+    out.append("</").append(name).append(">\n");
 }
 
 inline void write_animation(std::string& out, const Document& doc, const Animation& a, const std::string& indent) {
-    out += indent + "<Animation Name=\"" + a.name + "\" Target=\"";
-    out += a.through_target_object ? "TOB:o" + std::to_string(a.target) : doc.targets[a.target];
-    out += "\">\n" + indent + "  <Timeline>";
+    out.append(indent).append("<Animation Name=\"").append(a.name).append("\" Target=\"");
+    if (a.through_target_object) {
+        out.append("TOB:o").append(std::to_string(a.target));
+    } else {
+        out += doc.targets[a.target];
+    }
+    out.append("\">\n").append(indent).append("  <Timeline>");
     for (std::size_t i = 0; i < a.timeline.size(); ++i) {
         if (i > 0) out += doc.separator;
         number(out, a.timeline[i]);
     }
     out += "</Timeline>\n";
-    for (const Track& t : a.tracks) write_track(out, doc, t, indent + "  ");
-    for (const Animation& child : a.children) write_animation(out, doc, child, indent + "  ");
-    out += indent + "</Animation>\n";
+    const std::string inner = indent + "  ";
+    for (const Track& t : a.tracks) write_track(out, doc, t, inner);
+    for (const Animation& child : a.children) write_animation(out, doc, child, inner);
+    out.append(indent).append("</Animation>\n");
 }
 
 inline void write_target_objects(std::string& out, const Document& doc, const Animation& a) {
@@ -77,8 +83,11 @@ inline void write_target_objects(std::string& out, const Document& doc, const An
 }
 
 inline std::string write_xml(const Document& doc) {
-    std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Animdef TicksPerSecond=\"" +
-                      std::to_string(doc.ticks_per_second) + "\">\n";
+    std::string out;
+    out.reserve(4096);  // about the most a document takes (roundtrip_generate.h)
+    out.append("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Animdef TicksPerSecond=\"")
+        .append(std::to_string(doc.ticks_per_second))
+        .append("\">\n");
     for (const Animation& a : doc.animations) write_target_objects(out, doc, a);
     for (const Animation& a : doc.animations) write_animation(out, doc, a, "  ");
     out += "</Animdef>\n";
