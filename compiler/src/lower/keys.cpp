@@ -122,6 +122,9 @@ PlanModifiers collect(const std::vector<ItemModifiers>& items) {
         any_tcb = any_tcb || m.tcb.tension() != 0 || m.tcb.continuity() != 0 || m.tcb.bias() != 0;
         any_spins = any_spins || (m.modifier.flags() & fb::KeyFlags::Spins) != fb::KeyFlags::NONE;
     }
+    if (any_modifier) out.modifiers.reserve(items.size());
+    if (any_tcb) out.tcb.reserve(items.size());
+    if (any_spins) out.spins.reserve(items.size());
     for (const ItemModifiers& m : items) {
         if (any_modifier) out.modifiers.push_back(m.modifier);
         if (any_tcb) out.tcb.push_back(m.tcb);
@@ -131,13 +134,15 @@ PlanModifiers collect(const std::vector<ItemModifiers>& items) {
 }
 
 // The [t T C B] parameters of `m` against check::kMaxTcb (the checker's
-// rule, rules_keys.cpp): false after refusing the first one outside it.
-bool tcb_fits(const model::Modifiers& m, const std::string& path, Refusal& refusal) {
+// rule, rules_keys.cpp): false after refusing the first one outside it, at
+// path + suffix (built only when refusing).
+bool tcb_fits(const model::Modifiers& m, const std::string& path, Refusal& refusal, std::string_view suffix = {}) {
     for (std::uint8_t i = 0; i < m.token_count; ++i) {
         if (m.tokens[i].kind != ModKind::tcb) continue;
         for (const double p : {m.tension, m.continuity, m.bias}) {
             if (check::tcb_in_range(p)) continue;
-            refusal.refuse(Code::NUMBER_INVALID, m.tokens[i].at, {check::number_text(p), check::kTcbRange}, path);
+            refusal.refuse(Code::NUMBER_INVALID, m.tokens[i].at, {check::number_text(p), check::kTcbRange},
+                           path + std::string(suffix));
             return false;
         }
         return true;
@@ -210,7 +215,9 @@ std::optional<PlanTimeline> lower_timeline(const model::Timeline& t, Refusal& re
     }
     PlanTimeline out;
     std::vector<ItemModifiers> mods;
-    if (!tcb_fits(t.modifiers, t.path + "/@Modifiers", refusal)) return std::nullopt;
+    if (!tcb_fits(t.modifiers, t.path, refusal, "/@Modifiers")) return std::nullopt;
+    out.ticks.reserve(t.entries.size());
+    mods.reserve(t.entries.size());
     const model::TimelineEntry* prev = nullptr;
     for (const model::TimelineEntry& e : t.entries) {
         if (!tcb_fits(t.modifiers_of(e), t.path, refusal)) return std::nullopt;
@@ -266,7 +273,8 @@ std::optional<PlanInterpolator> lower_interpolator(const model::Interpolator& ip
 
     std::vector<ItemModifiers> mods;
     mods.reserve(m);
-    if (!tcb_fits(ip.modifiers, ip.path + "/@Modifiers", refusal)) return std::nullopt;
+    if (!tcb_fits(ip.modifiers, ip.path, refusal, "/@Modifiers")) return std::nullopt;
+    if (k.strings == 0) out.values.reserve(m * k.numbers);
     for (const model::Key& key : ip.keys) {
         if (key.refused) {  // the item parser has said what is wrong with it
             refusal.refuse_reported();
