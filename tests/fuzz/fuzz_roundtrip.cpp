@@ -195,10 +195,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // cannot catch; the fractions still differ from segment to segment and
     // input to input. A fraction sample where none of those tracks has a
     // value the model fixes (every one of them in a t or b segment there, or
-    // a half-turn SLERP) compares nothing of them, so it is not played: it
-    // was 40 % of the fraction samples. Key ticks are all kept: each one is
-    // the only check of its key's value (and of its quantization), and of
-    // the lookup at the boundary of two segments.
+    // a half-turn SLERP) compares nothing of them, so it is not played: 37 %
+    // of the shared ones (the 60 inputs of tests/fuzz/speed), which leaves
+    // half the fraction samples of one per track. Key ticks are all kept:
+    // each one is the only check of its key's value (and of its
+    // quantization), and of the lookup at the boundary of two segments.
     struct Sample {
         double tick;
         std::size_t animation;  // into `animations`; all of them: kAll
