@@ -31,6 +31,7 @@
 #include "quantize.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -67,9 +68,30 @@ std::uint32_t stride_of(Kind k) {
 struct Track {
     const std::vector<float>& values;
     std::uint32_t keys = 0;
-    std::uint32_t stride = 0;
+    std::uint32_t stride = 0;  // at most 4
     bool quat = false;
+    // Each component's smallest and largest value (vectors only), found once
+    // for all the candidate bit counts: scanning every key for each of up to
+    // 16 candidates was most of the time of the candidates ruled out at
+    // their first keys.
+    std::array<float, 4> lo{}, hi{};
 };
+
+Track track_of(const PlanInterpolator& ip) {
+    Track t{ip.values, ip.key_count, stride_of(ip.kind), ip.kind == Kind::QuatRot};
+    if (t.quat) return t;
+    for (std::uint32_t c = 0; c < t.stride; ++c) {
+        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+        for (std::uint32_t k = 0; k < t.keys; ++k) {
+            const float v = t.values[std::size_t{k} * t.stride + c];
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        t.lo[c] = lo;
+        t.hi[c] = hi;
+    }
+    return t;
+}
 
 struct Encoding {
     unsigned bits = 0;
@@ -116,13 +138,10 @@ double component_error(const float* exact, const float* decoded, std::uint32_t n
 bool ranges(const Track& t, unsigned bits, std::vector<float>& min, std::vector<float>& step) {
     const std::uint32_t top = (1U << bits) - 1U;
     const double levels = top;
+    min.reserve(t.stride);
+    step.reserve(t.stride);
     for (std::uint32_t c = 0; c < t.stride; ++c) {
-        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-        for (std::uint32_t k = 0; k < t.keys; ++k) {
-            const float v = t.values[std::size_t{k} * t.stride + c];
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-        }
+        const float lo = t.lo[c], hi = t.hi[c];
         const double range = double{hi} - double{lo};
         float s = 0;
         if (range > 0) {
@@ -203,13 +222,16 @@ void put_quat(const float* v, unsigned bits, std::vector<std::uint8_t>& out, std
     }
 }
 
-// The track at `bits` bits, or nullopt: some key decodes beyond `limit`
-// (then `representable` stays as it was), or the range does not fit
-// (`representable` is left false).
-std::optional<Encoding> encode(const Track& t, unsigned bits, double limit, bool& representable) {
-    Encoding e;
+// The track at `bits` bits in `e`, or false: some key decodes beyond
+// `limit` (then `representable` stays as it was), or the range does not fit
+// (`representable` is left false). `e` is overwritten, so that the
+// candidates of one track reuse its vectors.
+bool encode(const Track& t, unsigned bits, double limit, bool& representable, Encoding& e) {
     e.bits = bits;
-    if (!t.quat && !ranges(t, bits, e.min, e.step)) return std::nullopt;
+    e.min.clear();
+    e.step.clear();
+    e.error = 0;
+    if (!t.quat && !ranges(t, bits, e.min, e.step)) return false;
     representable = true;
     const std::uint64_t record = rt::quant_record_bits(t.quat, t.stride, bits);
     e.packed.assign(static_cast<std::size_t>((t.keys * record + 7) / 8), 0);
@@ -231,10 +253,10 @@ std::optional<Encoding> encode(const Track& t, unsigned bits, double limit, bool
         }
         reader.read(k, decoded);
         const double error = t.quat ? angle_degrees(v, decoded) : component_error(v, decoded, t.stride);
-        if (!(error <= limit)) return std::nullopt;
+        if (!(error <= limit)) return false;
         e.error = std::max(e.error, error);
     }
-    return e;
+    return true;
 }
 
 std::size_t round4(std::size_t n) {
@@ -284,10 +306,11 @@ std::vector<std::string> owners(const Plan& plan) {
 void quantize(Plan& plan, const QuantizeOptions& options, std::vector<TrackReport>& tracks) {
     const std::vector<std::string> names = owners(plan);
     const unsigned bits = std::clamp(options.bits, 1U, kMaxBits);
+    Encoding scratch;  // every candidate of every track, until one is kept
     for (std::size_t i = 0; i < plan.interpolators.size(); ++i) {
         PlanInterpolator& ip = plan.interpolators[i];
         if (!eligible(ip.kind)) continue;
-        const Track t{ip.values, ip.key_count, stride_of(ip.kind), ip.kind == Kind::QuatRot};
+        const Track t = track_of(ip);
         TrackReport r;
         r.interpolator = static_cast<std::uint32_t>(i);
         r.animation = names[i];
@@ -308,12 +331,14 @@ void quantize(Plan& plan, const QuantizeOptions& options, std::vector<TrackRepor
         double limit = kInfinity;
         if (options.max_error) {
             limit = *options.max_error;
-        } else if (auto at_cap = encode(t, cap, kInfinity, representable)) {
-            limit = at_cap->error;
+        } else if (encode(t, cap, kInfinity, representable, scratch)) {
+            limit = scratch.error;
         }
         std::optional<Encoding> best;
         if (options.max_error || representable) {
-            for (unsigned b = low; b <= cap && !best; ++b) best = encode(t, b, limit, representable);
+            for (unsigned b = low; b <= cap && !best; ++b) {
+                if (encode(t, b, limit, representable, scratch)) best = std::move(scratch);
+            }
         }
         if (!best) {
             r.outcome =
