@@ -4,14 +4,15 @@
 // a sensor's arming), so that a sub-step of a call finds its end and its due
 // events in O(log n), not by a pass over every animation or sensor: a file
 // whose animations all end at different ticks would otherwise cost the
-// square of their number per call (reliability.md §7 B.7). An indexed binary
-// heap: `pos_` finds an id's place, so that set and erase are O(log n) and
-// the queue never holds stale entries. Each entry holds its time, so that a
-// step down the heap compares two neighbouring entries instead of looking
-// up each id's time. Every vector is sized by reset and never grows while
+// square of their number per call (reliability.md §7 B.7). An indexed heap:
+// `pos_` finds an id's place, so that set and erase are O(log n) and the
+// queue never holds stale entries. Each entry holds its time, and a node has
+// four children side by side (64 bytes): a step down reads them together,
+// not each child's time elsewhere, and n entries are log4 n steps deep. Every vector is sized by reset and never grows while
 // the player plays (it allocates nothing then).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -64,6 +65,7 @@ public:
 
 private:
     static constexpr std::uint32_t absent = ~std::uint32_t{0};
+    static constexpr std::size_t arity = 4;
     struct Entry {
         double time;
         std::uint32_t id;
@@ -79,9 +81,9 @@ private:
     // Moves the entry at p towards the root while it comes first; returns its place.
     std::size_t up(std::size_t p) {
         const Entry e = heap_[p];
-        while (p > 0 && before(e, heap_[(p - 1) / 2])) {
-            place(p, heap_[(p - 1) / 2]);
-            p = (p - 1) / 2;
+        while (p > 0 && before(e, heap_[(p - 1) / arity])) {
+            place(p, heap_[(p - 1) / arity]);
+            p = (p - 1) / arity;
         }
         place(p, e);
         return p;
@@ -89,9 +91,13 @@ private:
     void down(std::size_t p) {
         const Entry e = heap_[p];
         for (;;) {
-            std::size_t c = 2 * p + 1;
-            if (c >= heap_.size()) break;
-            if (c + 1 < heap_.size() && before(heap_[c + 1], heap_[c])) ++c;
+            const std::size_t first = arity * p + 1;
+            if (first >= heap_.size()) break;
+            std::size_t c = first;
+            const std::size_t end = std::min(first + arity, heap_.size());
+            for (std::size_t k = first + 1; k < end; ++k) {
+                if (before(heap_[k], heap_[c])) c = k;
+            }
             if (!before(heap_[c], e)) break;
             place(p, heap_[c]);
             p = c;
@@ -100,7 +106,7 @@ private:
     }
 
     std::vector<std::uint32_t> pos_;  // per id: its place in heap_, or absent
-    std::vector<Entry> heap_;         // a binary min-heap on (time, id)
+    std::vector<Entry> heap_;         // a 4-ary min-heap on (time, id): p's children are 4p + 1 .. 4p + 4
 };
 
 }  // namespace hsfanim::rt

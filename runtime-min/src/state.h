@@ -140,7 +140,9 @@ struct Rows {
     std::vector<std::uint32_t> first{0};
     std::vector<std::uint32_t> items;
     [[nodiscard]] std::span<const std::uint32_t> row(std::size_t k) const {
-        if (k + 1 >= first.size()) return {};
+        // No items (most files have no sensor of a kind): `first` is not read,
+        // which in a large program is a cache miss per event.
+        if (items.empty() || k + 1 >= first.size()) return {};
         return std::span<const std::uint32_t>(items).subspan(first[k], first[k + 1] - first[k]);
     }
 };
