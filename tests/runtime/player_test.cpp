@@ -492,3 +492,29 @@ TEST_CASE("rt: a level-only sensor fires on each rise of its conditions, whoever
     p->advance_ticks(12);
     CHECK(seen() == "up@20 down@30 ");
 }
+
+// A call's bound on events (player.h): a chain of events that feed each
+// other stops the call, which returns; the events still due wait for the next.
+TEST_CASE("rt: an animation restarted by its own end stops a call at the bound, and the next call goes on") {
+    const std::string restart_on_end =
+        "<Sensor><Condition Target=\"ANIM:a\" Event=\"ONANIMFINISHED\"/><Action Target=\"ANIM:a\" Type=\"RESTART\"/></Sensor>\n";
+    SUBCASE("of length 0: every event is at tick 0, so the clock cannot move") {
+        Played p(doc(pos_anim("", "0", "[1 0 0]") + restart_on_end));
+        p->advance_ticks(10);
+        CHECK(p->tick() == 0);
+        CHECK(p->target(0).translation.x == 1);
+        p->seek(5);
+        CHECK(p->tick() == 0);
+    }
+    SUBCASE("of length 2: each call stops after as many restarts as the bound allows, then the next continues") {
+        Played p(doc(pos_anim("", "0 2", "[0 0 0] [2 0 0]") + restart_on_end));
+        p->advance_ticks(1e7);
+        const double first = p->tick();
+        CHECK(first > 1000);
+        CHECK(first < 1e7);
+        CHECK(std::fmod(first, 2) == 0);  // it stopped at a restart
+        p->advance_ticks(1.5);
+        CHECK(p->tick() == first + 1.5);
+        CHECK(p->target(0).translation.x == Approx(1.5));
+    }
+}
