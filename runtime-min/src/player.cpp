@@ -112,6 +112,7 @@ void reschedule(Player::State& s, std::uint32_t i) {
 // is scheduled and every ancestor is scheduled with its delay over.
 void refresh(Player::State& s, std::uint32_t root) {
     const std::uint32_t end = root + 1 + s.anims[root].a->descendant_count();
+    spend(s, end - root);
     for (std::uint32_t j = root; j < end; ++j) {
         Anim& a = s.anims[j];
         sync(s, a);

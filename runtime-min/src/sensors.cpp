@@ -360,6 +360,7 @@ void arm_due_sensors(Player::State& s) {
 }
 
 void judge_again(Player::State& s, std::span<const std::uint32_t> row) {
+    spend(s, row.size());
     for (const std::uint32_t i : row) s.level_dirty.set(i, i);
 }
 
@@ -400,6 +401,7 @@ void fire_event(Player::State& s, fb::Event event, fb::RefKind kind, std::int32_
         }
         default: break;
     }
+    spend(s, n);
     std::sort(c, c + n);
     n = static_cast<std::size_t>(std::unique(c, c + n) - c);
     for (std::size_t j = 0; j < n; ++j) {

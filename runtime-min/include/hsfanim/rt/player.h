@@ -10,7 +10,8 @@
 //     start or end, a sensor arming, a delayed action).
 //   - A call takes at most 400 000 + 4 x (animations + sensors) events
 //     (each a delay over, a start, an end, an arming, an action run or a
-//     level sensor judged). Only chains of events that set each other off
+//     level sensor judged; a control or a delay's end counts the animations
+//     of the subtree it walks, an event the sensors it judges). Only chains of events that set each other off
 //     (an animation of length 0 restarted by its own end) reach the bound;
 //     past it, the rest of the call's time is dropped and the events still
 //     due wait for the next call.
