@@ -44,7 +44,7 @@ namespace {
 using flatbuffers::uoffset_t;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-// A call's bound on events (begin): 4 per animation and sensor, and this many more.
+// A call's bound on events (begin): 4 per animation, sensor and condition, and this many more.
 constexpr std::uint64_t max_more_events = 400000;
 
 double first_tick(const Anim& a) { return a.first; }
@@ -112,7 +112,6 @@ void reschedule(Player::State& s, std::uint32_t i) {
 // is scheduled and every ancestor is scheduled with its delay over.
 void refresh(Player::State& s, std::uint32_t root) {
     const std::uint32_t end = root + 1 + s.anims[root].a->descendant_count();
-    spend(s, end - root);
     for (std::uint32_t j = root; j < end; ++j) {
         Anim& a = s.anims[j];
         sync(s, a);
@@ -126,9 +125,14 @@ void refresh(Player::State& s, std::uint32_t root) {
     }
 }
 
-// Brings the subtree of `anim` up to s.now, before a control changes it.
+// Brings the subtree of `anim` up to s.now, before a control changes it,
+// and spends its size of the call's bound: the control walks it twice more
+// (and its delays' ends, each once per subtree below, no more than the
+// nesting depth times). A delay's end by itself spends nothing more: the
+// control or the seek that set it up has.
 void sync_subtree(Player::State& s, std::uint32_t anim) {
     const std::uint32_t end = anim + 1 + s.anims[anim].a->descendant_count();
+    spend(s, end - anim);
     for (std::uint32_t j = anim; j < end; ++j) sync(s, s.anims[j]);
 }
 
@@ -262,7 +266,7 @@ void begin(Player::State& s) {
     // and a call's cost bounded by the file's size: past it, the rest of the
     // call's time is dropped, and the events still due wait for the next
     // call. Every sub-step but the last takes an event, so it bounds them too.
-    s.events_left = max_more_events + 4 * (std::uint64_t{s.anims.size()} + s.sensors.size());
+    s.events_left = max_more_events + 4 * (std::uint64_t{s.anims.size()} + s.sensors.size() + s.conditions);
     for (std::size_t k = 0; k < s.written_count; ++k) s.targets[s.written[k]].changed = 0;
     s.written_count = 0;
     if (++s.call == 0) {  // after 2^32 calls: no target is marked written by the new call 1

@@ -321,6 +321,7 @@ void sensors_create(Player::State& s) {
     x.animations = rows(std::move(on_target), nt);
     // One event gathers each of its candidates once per condition at most.
     x.scratch.resize(std::max<std::size_t>(conditions, 1));
+    s.conditions = conditions;
     x.due.resize(std::max<std::uint32_t>(ns, 1));
     s.sensors.resize(ns);
     s.arming.reset(ns);
@@ -432,7 +433,9 @@ void check_level_sensors(Player::State& s) {
         const std::uint32_t i = s.level_dirty.pop();
         const auto* conds = s.doc->sensors()->Get(i)->conditions();
         bool all = s.sensors[i].armed;
-        for (uoffset_t k = 0; k < conds->size() && all; ++k) all = level(s, conds->Get(k));
+        uoffset_t k = 0;
+        for (; k < conds->size() && all; ++k) all = level(s, conds->Get(k));
+        spend(s, k);
         if (all && !s.sensors[i].level_prev) fire_sensor(s, i);
         s.sensors[i].level_prev = all;
     }

@@ -197,6 +197,7 @@ struct Player::State {
     // sub-step; the level-only sensors to judge, by index.
     EventQueue clock, arming, finishing, held, level_dirty;
     std::uint64_t events_left = 0;  // events the current call may still take (player.cpp begin; spend)
+    std::uint64_t conditions = 0;   // of all sensors (the bound grows with them)
     std::vector<Pending> pending;  // a min-heap on (due, seq) of pending_count entries
     std::size_t pending_count = 0;
     std::uint64_t seq = 0;
@@ -226,8 +227,8 @@ struct Player::State {
     bool rewound = false;             // the current call is a seek
 };
 
-/// Counts `n` units of work (animations of a subtree a control or a delay's
-/// end walks, sensors an event or a change judges) against the call's bound,
+/// Counts `n` units of work (animations of a subtree a control walks,
+/// sensors an event or a change queues, conditions a judgement reads) against the call's bound,
 /// as events: a chain of events that each walk much of the program stops as
 /// soon as one that each walks little.
 inline void spend(Player::State& s, std::uint64_t n) { s.events_left = s.events_left > n ? s.events_left - n : 0; }

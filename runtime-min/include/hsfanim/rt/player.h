@@ -8,10 +8,11 @@
 //     channel per frame in forward playback (O(log keys) after a seek), and
 //     O(log n) per event in the call (an animation's delay running out, its
 //     start or end, a sensor arming, a delayed action).
-//   - A call takes at most 400 000 + 4 x (animations + sensors) events
-//     (each a delay over, a start, an end, an arming, an action run or a
-//     level sensor judged; a control or a delay's end counts the animations
-//     of the subtree it walks, an event the sensors it judges). Only chains of events that set each other off
+//   - A call takes at most 400 000 + 4 x (animations + sensors +
+//     conditions) events (each a delay over, a start, an end, an arming, an
+//     action run; a control counts the animations of the subtree it walks,
+//     an event or a change the sensors it queues, a level sensor judged the
+//     conditions it reads). Only chains of events that set each other off
 //     (an animation of length 0 restarted by its own end) reach the bound;
 //     past it, the rest of the call's time is dropped and the events still
 //     due wait for the next call.
