@@ -14,8 +14,9 @@
 //     an event or a change the sensors it queues, a level sensor judged the
 //     conditions it reads). Only chains of events that set each other off
 //     (an animation of length 0 restarted by its own end) reach the bound;
-//     past it, the rest of the call's time is dropped and the events still
-//     due wait for the next call.
+//     past it, the rest of the call's time is dropped (tick() then shows
+//     less than the call asked for) and the events still due wait for the
+//     next call.
 //   - The Program must outlive the Player. A Player is not thread-safe; use
 //     one per thread (they may share the Program).
 //   - Time is in ticks of the Program (ticks_per_second). The clock starts at
