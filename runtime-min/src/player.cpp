@@ -61,6 +61,12 @@ double compute_total_length(const Anim& a) {
     return start + (loop == 0 ? 1.0 : static_cast<double>(loop)) * std::max(0.0, cycle);
 }
 
+template <class F>
+void subtree(Player::State& s, std::uint32_t i, F f) {
+    const std::uint32_t end = i + 1 + s.anims[i].a->descendant_count();
+    for (std::uint32_t j = i; j < end; ++j) f(s.anims[j], j);
+}
+
 // Brings a's delay and position up to s.now: what one sub-step does to them
 // (the delay runs out first, then the position moves), over every sub-step
 // since `at`. No event of a's falls between (reschedule queues it, and step
@@ -111,9 +117,7 @@ void reschedule(Player::State& s, std::uint32_t i) {
 // pre-order (a parent before its children): a clock runs when its animation
 // is scheduled and every ancestor is scheduled with its delay over.
 void refresh(Player::State& s, std::uint32_t root) {
-    const std::uint32_t end = root + 1 + s.anims[root].a->descendant_count();
-    for (std::uint32_t j = root; j < end; ++j) {
-        Anim& a = s.anims[j];
+    subtree(s, root, [&](Anim& a, std::uint32_t j) {
         sync(s, a);
         bool runs = a.scheduled;
         if (runs && a.parent >= 0) {
@@ -122,7 +126,7 @@ void refresh(Player::State& s, std::uint32_t root) {
         }
         a.ticking = runs;
         reschedule(s, j);
-    }
+    });
 }
 
 // Brings the subtree of `anim` up to s.now, before a control changes it,
@@ -131,9 +135,8 @@ void refresh(Player::State& s, std::uint32_t root) {
 // nesting depth times). A delay's end by itself spends nothing more: the
 // control or the seek that set it up has.
 void sync_subtree(Player::State& s, std::uint32_t anim) {
-    const std::uint32_t end = anim + 1 + s.anims[anim].a->descendant_count();
-    spend(s, end - anim);
-    for (std::uint32_t j = anim; j < end; ++j) sync(s, s.anims[j]);
+    spend(s, std::uint64_t{1} + s.anims[anim].a->descendant_count());
+    subtree(s, anim, [&](Anim& a, std::uint32_t) { sync(s, a); });
 }
 
 // The ticks an animation waits once its parent has started (top level: from
@@ -144,11 +147,6 @@ double child_wait(const fb::Document& d, const fb::Animation& a) {
     return a.delay() > p->delay() ? static_cast<double>(a.delay() - p->delay()) : 0.0;
 }
 
-template <class F>
-void subtree(Player::State& s, std::uint32_t i, F f) {
-    const std::uint32_t end = i + 1 + s.anims[i].a->descendant_count();
-    for (std::uint32_t j = i; j < end; ++j) f(s.anims[j], j);
-}
 
 // The timeline interval of animation `a` that locate starts its search at.
 void set_hint(Anim& a, std::uint32_t k) {

@@ -143,8 +143,7 @@ void push_host(Player::State& s, std::uint32_t sensor, const fb::Action* a) {
 void set_arm_wait(Player::State& s, std::uint32_t sensor, double ticks) {
     SensorState& st = s.sensors[sensor];
     st.waiting = true;
-    st.arm_at = s.now + ticks;
-    s.arming.set(sensor, st.arm_at);
+    s.arming.set(sensor, s.now + ticks);
 }
 
 void cancel_arm_wait(Player::State& s, std::uint32_t sensor) {

@@ -129,8 +129,7 @@ struct Anim {
 
 struct SensorState {
     bool armed = false;
-    bool waiting = false;  // arms at tick arm_at (queued in Player::State::arming until then)
-    double arm_at = 0;
+    bool waiting = false;  // arms when its delay runs out (queued in Player::State::arming until then)
     bool level_prev = false;
 };
 
