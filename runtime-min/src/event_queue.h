@@ -8,8 +8,10 @@
 // `pos_` finds an id's place, so that set and erase are O(log n) and the
 // queue never holds stale entries. Each entry holds its time, and a node has
 // four children side by side (64 bytes): a step down reads them together,
-// not each child's time elsewhere, and n entries are log4 n steps deep. Every vector is sized by reset and never grows while
-// the player plays (it allocates nothing then).
+// not each child's time elsewhere, and n entries are log4 n steps deep.
+// The heap starts where each node's four children share one cache line. Every
+// vector is sized by reset and never grows while the player plays (it
+// allocates nothing then).
 #pragma once
 
 #include <algorithm>
@@ -24,19 +26,28 @@ public:
     /// Empties the queue and sizes it for the ids 0..n-1 (Player::create only: it allocates).
     void reset(std::size_t n) {
         pos_.assign(n, absent);
-        heap_.clear();
-        heap_.reserve(n);
+        storage_.assign(n + arity, Entry{});
+        // heap_[1], the root's first child, at a line's start: storage_ is
+        // aligned to an Entry, so at most arity - 1 entries are skipped.
+        const auto first_child = reinterpret_cast<std::uintptr_t>(storage_.data() + 1);
+        heap_ = storage_.data() + (line - first_child % line) % line / sizeof(Entry);
+        size_ = 0;
     }
-    [[nodiscard]] bool empty() const { return heap_.empty(); }
+    EventQueue() = default;
+    EventQueue(EventQueue&&) noexcept = default;  // storage_ keeps its buffer, so heap_ stays valid
+    EventQueue& operator=(EventQueue&&) noexcept = default;
+    EventQueue(const EventQueue&) = delete;
+    EventQueue& operator=(const EventQueue&) = delete;
+    [[nodiscard]] bool empty() const { return size_ == 0; }
     /// The first id (by time, then id) and its time; the queue must not be empty.
-    [[nodiscard]] std::uint32_t top() const { return heap_.front().id; }
-    [[nodiscard]] double top_time() const { return heap_.front().time; }
+    [[nodiscard]] std::uint32_t top() const { return heap_[0].id; }
+    [[nodiscard]] double top_time() const { return heap_[0].time; }
     [[nodiscard]] bool contains(std::uint32_t id) const { return pos_[id] != absent; }
     /// Queues `id` at `time`, or moves it there when it is queued already.
     void set(std::uint32_t id, double time) {
         if (pos_[id] == absent) {
-            pos_[id] = static_cast<std::uint32_t>(heap_.size());
-            heap_.push_back({time, id});  // within the capacity reserved by reset
+            pos_[id] = static_cast<std::uint32_t>(size_);
+            heap_[size_++] = {time, id};  // within the storage sized by reset
         } else {
             heap_[pos_[id]].time = time;
         }
@@ -46,27 +57,27 @@ public:
         const std::uint32_t p = pos_[id];
         if (p == absent) return;
         pos_[id] = absent;
-        const Entry last = heap_.back();
-        heap_.pop_back();
+        const Entry last = heap_[--size_];
         if (last.id == id) return;
         place(p, last);
         down(up(p));
     }
     /// Removes and returns the first id.
     std::uint32_t pop() {
-        const std::uint32_t id = heap_.front().id;
+        const std::uint32_t id = heap_[0].id;
         erase(id);
         return id;
     }
     void clear() {
-        for (const Entry& e : heap_) pos_[e.id] = absent;
-        heap_.clear();
+        for (std::size_t p = 0; p < size_; ++p) pos_[heap_[p].id] = absent;
+        size_ = 0;
     }
 
 private:
     static constexpr std::uint32_t absent = ~std::uint32_t{0};
     static constexpr std::size_t arity = 4;
-    struct Entry {
+    static constexpr std::uintptr_t line = 64;
+    struct alignas(16) Entry {  // 16-aligned storage, so that the skip above is exact
         double time;
         std::uint32_t id;
     };
@@ -92,11 +103,16 @@ private:
         const Entry e = heap_[p];
         for (;;) {
             const std::size_t first = arity * p + 1;
-            if (first >= heap_.size()) break;
+            if (first >= size_) break;
             std::size_t c = first;
-            const std::size_t end = std::min(first + arity, heap_.size());
-            for (std::size_t k = first + 1; k < end; ++k) {
-                if (before(heap_[k], heap_[c])) c = k;
+            if (first + arity <= size_) {  // four children (all but the last node): no loop, two pairs, then their firsts
+                const std::size_t a = before(heap_[first + 1], heap_[first]) ? first + 1 : first;
+                const std::size_t b = before(heap_[first + 3], heap_[first + 2]) ? first + 3 : first + 2;
+                c = before(heap_[b], heap_[a]) ? b : a;
+            } else {
+                for (std::size_t k = first + 1; k < size_; ++k) {
+                    if (before(heap_[k], heap_[c])) c = k;
+                }
             }
             if (!before(heap_[c], e)) break;
             place(p, heap_[c]);
@@ -105,8 +121,12 @@ private:
         place(p, e);
     }
 
+    static_assert(sizeof(Entry) * arity == line);
     std::vector<std::uint32_t> pos_;  // per id: its place in heap_, or absent
-    std::vector<Entry> heap_;         // a 4-ary min-heap on (time, id): p's children are 4p + 1 .. 4p + 4
+    std::vector<Entry> storage_;      // heap_'s, with room to align it
+    // A 4-ary min-heap on (time, id) of size_ entries: p's children are 4p + 1 .. 4p + 4.
+    Entry* heap_ = nullptr;
+    std::size_t size_ = 0;
 };
 
 }  // namespace hsfanim::rt
