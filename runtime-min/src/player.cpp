@@ -169,29 +169,26 @@ void reset_channels(Player::State& s, std::uint32_t anim) {
     for (std::uint32_t c = a.first_channel; c < a.first_channel + a.channel_count; ++c) s.channels[c].captured = false;
 }
 
-// Pass 1 of an evaluation: where every animation is, before any channel is
-// evaluated (nothing a channel writes changes it).
-void locate_all(Player::State& s) {
-    for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
-        Anim& a = s.anims[i];
-        sync(s, a);
-        a.runs = a.ticking && a.wait <= 0 && !a.finished;
-        a.ph = phase(a.runs || a.evaluate_once ? a.r : -1, a.ticks, a.length, a.loop, a.rloop, a.accel, a.decel);
-        a.located = false;
-        if (!a.ph.started || !a.has_timeline) continue;
-        // The channels share the timeline and the position: one locate for all.
-        // Inside the last interval (forward playback, most frames) that is
-        // locate's answer, computed as locate computes it.
-        const double r = a.ph.position;
-        if (r > a.span_lo && r <= a.span_hi) {
-            a.tp = TimelinePos{false, a.hint, (r - a.span_lo) / (a.span_hi - a.span_lo)};
-        } else {
-            a.tp = locate(a.ticks, r, a.hint);
-            if (a.tp.before) continue;
-            set_hint(a, a.tp.k);
-        }
-        a.located = true;
+// Pass 1 of an evaluation for animation a: where it is, before its channels
+// are evaluated (nothing a channel writes changes where any animation is).
+void locate_animation(const Player::State& s, Anim& a) {
+    sync(s, a);
+    a.runs = a.ticking && a.wait <= 0 && !a.finished;
+    a.ph = phase(a.runs || a.evaluate_once ? a.r : -1, a.ticks, a.length, a.loop, a.rloop, a.accel, a.decel);
+    a.located = false;
+    if (!a.ph.started || !a.has_timeline) return;
+    // The channels share the timeline and the position: one locate for all.
+    // Inside the last interval (forward playback, most frames) that is
+    // locate's answer, computed as locate computes it.
+    const double r = a.ph.position;
+    if (r > a.span_lo && r <= a.span_hi) {
+        a.tp = TimelinePos{false, a.hint, (r - a.span_lo) / (a.span_hi - a.span_lo)};
+    } else {
+        a.tp = locate(a.ticks, r, a.hint);
+        if (a.tp.before) return;
+        set_hint(a, a.tp.k);
     }
+    a.located = true;
 }
 
 constexpr std::size_t prefetch_ahead = 8;  // animations
@@ -227,17 +224,21 @@ void evaluate_animation(Player::State& s, std::uint32_t i) {
 // Every call evaluates once, at its end: out's `changed` is set here, against
 // out before the call (a seek reset it, so its state before is previous_out).
 void evaluate(Player::State& s) {
-    locate_all(s);
-    // Pass 2 asks the cache for what the channels of the animation a few
-    // ahead will read on entering a new key segment: in a large program those
-    // loads are random and were most of a seek's time; asked for early, they
-    // overlap instead of each waiting for the one before.
-    const auto prefetch = [&](std::size_t i) {
-        if (i < s.anims.size() && s.anims[i].located) prefetch_keys(s, s.anims[i]);
+    // One pass over the animations: each is located (pass 1) a few ahead of
+    // the one evaluated (pass 2), and the cache is asked then for what its
+    // channels will read on entering a new key segment: in a large program
+    // those loads are random and were most of a seek's time; asked for
+    // early, they overlap instead of each waiting for the one before. (Two
+    // passes read every Anim twice: in a large program, twice from memory.)
+    const auto locate_ahead = [&](std::size_t i) {
+        if (i >= s.anims.size()) return;
+        Anim& a = s.anims[i];
+        locate_animation(s, a);
+        if (a.located) prefetch_keys(s, a);
     };
-    for (std::size_t i = 0; i < prefetch_ahead; ++i) prefetch(i);
+    for (std::size_t i = 0; i < prefetch_ahead; ++i) locate_ahead(i);
     for (std::uint32_t i = 0; i < s.anims.size(); ++i) {
-        prefetch(i + prefetch_ahead);
+        locate_ahead(i + prefetch_ahead);
         const AnimationState before = s.rewound ? s.previous_out[i] : s.out[i];
         evaluate_animation(s, i);
         s.out[i].changed = differs(s.out[i], before);
@@ -328,8 +329,12 @@ double next_event(const Player::State& s) {
 // the next sub-step (finish_due has gone past it, as a pass in animation
 // order would have). A due event happens at its tick: what it waited for is
 // over, whatever rounding left of it.
+// Whether an animation event is due: take_due has work (its callers ask
+// first, since most sub-steps have one event and call it three times).
+bool clock_due(const Player::State& s) { return s.events_left > 0 && !s.clock.empty() && s.clock.top_time() <= s.now; }
+
 void take_due(Player::State& s, std::uint32_t cursor) {
-    while (s.events_left > 0 && !s.clock.empty() && s.clock.top_time() <= s.now) {
+    while (clock_due(s)) {
         --s.events_left;
         const std::uint32_t i = s.clock.pop();
         Anim& a = s.anims[i];
@@ -357,7 +362,7 @@ void take_due(Player::State& s, std::uint32_t cursor) {
 // state is applied on this sub-step, then ONANIMFINISHED (whose actions may
 // start, stop or end others: those after it are judged in this pass).
 void finish_due(Player::State& s) {
-    take_due(s, 0);
+    if (clock_due(s)) take_due(s, 0);
     while (!s.finishing.empty()) {
         const std::uint32_t i = s.finishing.pop();
         Anim& a = s.anims[i];
@@ -366,9 +371,12 @@ void finish_due(Player::State& s) {
             a.finished = true;  // stays scheduled: its children keep their clock
             a.evaluate_once = true;
             reschedule(s, i);
-            fire_event(s, fb::Event::OnAnimFinished, fb::RefKind::Animation, static_cast<std::int32_t>(i), nullptr);
+            // Without a sensor on this end or an action pending, the event has nothing to do.
+            if (s.pending_count > 0 || !s.index.finished.row(i).empty()) {
+                fire_event(s, fb::Event::OnAnimFinished, fb::RefKind::Animation, static_cast<std::int32_t>(i), nullptr);
+            }
         }
-        take_due(s, i + 1);
+        if (clock_due(s)) take_due(s, i + 1);
     }
     while (!s.held.empty()) reschedule(s, s.held.pop());  // due again at s.now: the next sub-step
 }
@@ -386,11 +394,15 @@ void step(Player::State& s, double ticks) {
             s.now += remaining;
             remaining = 0;
         }
-        take_due(s, 0);
-        arm_due_sensors(s);
+        // Each part is called only when it has work (most sub-steps of a
+        // large call end one animation and have nothing else to do): without
+        // a level sensor to judge, check_level_sensors would only run the due
+        // actions, which run_due_actions has just run.
+        if (clock_due(s)) take_due(s, 0);
+        if (!s.arming.empty()) arm_due_sensors(s);
         finish_due(s);
-        run_due_actions(s);
-        check_level_sensors(s);
+        if (s.pending_count > 0) run_due_actions(s);
+        if (!s.level_dirty.empty()) check_level_sensors(s);
         if (remaining <= 0) break;
     }
     evaluate(s);

@@ -359,10 +359,6 @@ void arm_due_sensors(Player::State& s) {
     }
 }
 
-void judge_again(Player::State& s, std::span<const std::uint32_t> row) {
-    spend(s, row.size());
-    for (const std::uint32_t i : row) s.level_dirty.set(i, i);
-}
 
 void fire_event(Player::State& s, fb::Event event, fb::RefKind kind, std::int32_t target, const char* value) {
     if (s.depth >= 16) return;

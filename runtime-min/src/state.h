@@ -232,6 +232,14 @@ struct Player::State {
 /// soon as one that each walks little.
 inline void spend(Player::State& s, std::uint64_t n) { s.events_left = s.events_left > n ? s.events_left - n : 0; }
 
+/// Queues the level-only sensors of `row` to be judged again (sensors.cpp
+/// check_level_sensors). Inline: it runs on every animation that starts or
+/// stops running, and most rows are empty.
+inline void judge_again(Player::State& s, std::span<const std::uint32_t> row) {
+    spend(s, row.size());
+    for (const std::uint32_t i : row) s.level_dirty.set(i, i);
+}
+
 /// Target `t` for writing its translation, rotation or scale, and nothing
 /// else: its first write in a call keeps its pose before the call for finish.
 inline TargetState& write_pose(Player::State& s, std::uint32_t t) {
@@ -300,7 +308,5 @@ void arm_sensor(Player::State& s, std::uint32_t sensor);
 double next_sensor_event(const Player::State& s);
 /// Arms the sensors whose delay has run out by s.now, in sensor order.
 void arm_due_sensors(Player::State& s);
-/// Queues the level-only sensors of `row` to be judged again (check_level_sensors).
-void judge_again(Player::State& s, std::span<const std::uint32_t> row);
 
 }  // namespace hsfanim::rt
