@@ -65,7 +65,20 @@ public:
     /// Removes and returns the first id.
     std::uint32_t pop() {
         const std::uint32_t id = heap_[0].id;
-        erase(id);
+        pos_[id] = absent;
+        const Entry last = heap_[--size_];
+        if (size_ == 0) return id;
+        // The last entry is among the latest: rather than move it down from
+        // the root, comparing it at each step, the hole moves down to a leaf
+        // along the first children, and the last entry up from there (Floyd).
+        std::size_t p = 0;
+        for (std::size_t first = 1; first < size_; first = arity * p + 1) {
+            const std::size_t c = first_child(first);
+            place(p, heap_[c]);
+            p = c;
+        }
+        place(p, last);
+        up(p);
         return id;
     }
     void clear() {
@@ -99,21 +112,25 @@ private:
         place(p, e);
         return p;
     }
+    // The first of the children that start at `first` (< size_).
+    [[nodiscard]] std::size_t first_child(std::size_t first) const {
+        if (first + arity <= size_) {  // four (all but the last node): no loop, two pairs, then their firsts
+            const std::size_t a = before(heap_[first + 1], heap_[first]) ? first + 1 : first;
+            const std::size_t b = before(heap_[first + 3], heap_[first + 2]) ? first + 3 : first + 2;
+            return before(heap_[b], heap_[a]) ? b : a;
+        }
+        std::size_t c = first;
+        for (std::size_t k = first + 1; k < size_; ++k) {
+            if (before(heap_[k], heap_[c])) c = k;
+        }
+        return c;
+    }
     void down(std::size_t p) {
         const Entry e = heap_[p];
         for (;;) {
             const std::size_t first = arity * p + 1;
             if (first >= size_) break;
-            std::size_t c = first;
-            if (first + arity <= size_) {  // four children (all but the last node): no loop, two pairs, then their firsts
-                const std::size_t a = before(heap_[first + 1], heap_[first]) ? first + 1 : first;
-                const std::size_t b = before(heap_[first + 3], heap_[first + 2]) ? first + 3 : first + 2;
-                c = before(heap_[b], heap_[a]) ? b : a;
-            } else {
-                for (std::size_t k = first + 1; k < size_; ++k) {
-                    if (before(heap_[k], heap_[c])) c = k;
-                }
-            }
+            const std::size_t c = first_child(first);
             if (!before(heap_[c], e)) break;
             place(p, heap_[c]);
             p = c;
