@@ -93,6 +93,17 @@ bool in_enum(E e, E max) {
 
 fbs::uoffset_t u(std::size_t i) { return static_cast<fbs::uoffset_t>(i); }
 
+// Table i of a vector of tables, asking the cache for table i + 8 (its
+// first line: the offset to its vtable and its first fields). The invariant
+// passes follow the verifier's, which in a large file has evicted the
+// tables: a first read waiting on memory was a third of open (perf).
+template <class T>
+const T* table_at(const fbs::Vector<fbs::Offset<T>>* v, std::size_t i) {
+    constexpr std::size_t ahead = 8;
+    if (i + ahead < v->size()) __builtin_prefetch(v->Get(u(i + ahead)));
+    return v->Get(u(i));
+}
+
 // Fast passes over whole vectors. Each answers "is every item fine?" with
 // branch-free arithmetic that the compiler vectorises (the items of a .hsfa
 // are most of its bytes, and a branch per item cost several times the
@@ -174,11 +185,12 @@ private:
             above(len(d_.sensors()), "sensors")) {
             return false;
         }
-        for (std::size_t i = 0; i < len(d_.targets()); ++i) sub_targets += len(d_.targets()->Get(u(i))->sub_targets());
-        for (std::size_t i = 0; i < len(d_.animations()); ++i) channels += d_.animations()->Get(u(i))->interpolator_count();
+        for (std::size_t i = 0; i < len(d_.targets()); ++i) sub_targets += len(table_at(d_.targets(), i)->sub_targets());
+        for (std::size_t i = 0; i < len(d_.animations()); ++i) channels += table_at(d_.animations(), i)->interpolator_count();
         for (std::size_t i = 0; i < len(d_.sensors()); ++i) {
-            conditions += len(d_.sensors()->Get(u(i))->conditions());
-            actions += len(d_.sensors()->Get(u(i))->actions());
+            const fb::Sensor* s = table_at(d_.sensors(), i);
+            conditions += len(s->conditions());
+            actions += len(s->actions());
         }
         return !above(sub_targets, "sub-targets") && !above(channels, "channels (interpolators of animations and instances)", max_frame_count) &&
                !above(conditions, "conditions") && !above(actions, "actions");
@@ -194,7 +206,7 @@ private:
 
     bool targets() {
         for (std::size_t i = 0; i < len(d_.targets()); ++i) {
-            const fb::Target* t = d_.targets()->Get(u(i));
+            const fb::Target* t = table_at(d_.targets(), i);
             if (!in_enum(t->kind(), fb::TargetKind::MAX) || !in_enum(t->camera(), fb::CameraRole::MAX)) {
                 return fail("E1: target %zu has an unknown kind or camera role", i);
             }
@@ -271,7 +283,7 @@ private:
 
     bool timelines() {
         for (std::size_t i = 0; i < len(d_.timelines()); ++i) {
-            const fb::Timeline* t = d_.timelines()->Get(u(i));
+            const fb::Timeline* t = table_at(d_.timelines(), i);
             if (!packed_ticks(*t, i)) return false;
             const Ticks ticks(*t);
             if (ticks.empty()) return fail("T1: timeline %zu has no ticks", i);
@@ -389,7 +401,7 @@ private:
     bool interpolators() {
         const std::size_t strings = len(d_.strings());
         for (std::size_t i = 0; i < len(d_.interpolators()); ++i) {
-            const fb::Interpolator* ip = d_.interpolators()->Get(u(i));
+            const fb::Interpolator* ip = table_at(d_.interpolators(), i);
             const fb::InterpolatorKind kind = ip->kind();
             if (!in_enum(kind, fb::InterpolatorKind::MAX)) return fail("E1: interpolator %zu has an unknown kind", i);
             if (ip->key_count() == 0 || ip->keys_per_tick() == 0) return fail("I1: interpolator %zu has no keys", i);
@@ -458,7 +470,7 @@ private:
         // every segment its keys name, on every frame.
         std::uint64_t switch_keys = 0;
         for (std::size_t i = 0; i < n; ++i) {
-            const fb::Animation* a = d_.animations()->Get(u(i));
+            const fb::Animation* a = table_at(d_.animations(), i);
             if (std::uint64_t{i} + a->descendant_count() >= n) return fail("A1: animation %zu has a subtree past the end", i);
             if (a->parent() >= 0) {
                 const auto p = static_cast<std::size_t>(a->parent());
@@ -511,7 +523,7 @@ private:
         // child_count, counted by walking each node's children (A1) without allocating:
         // children of i start at i + 1, each skipping its own subtree.
         for (std::size_t i = 0; i < n; ++i) {
-            const fb::Animation* a = d_.animations()->Get(u(i));
+            const fb::Animation* a = table_at(d_.animations(), i);
             std::size_t c = i + 1;
             const std::size_t end = i + 1 + a->descendant_count();
             std::uint32_t count = 0;
@@ -553,7 +565,7 @@ private:
 
     bool sensors() {
         for (std::size_t i = 0; i < len(d_.sensors()); ++i) {
-            const fb::Sensor* s = d_.sensors()->Get(u(i));
+            const fb::Sensor* s = table_at(d_.sensors(), i);
             if (s->delay() > max_time) return fail("sensor %zu has a delay of 2^31 ticks or more", i);
             for (std::size_t c = 0; c < len(s->conditions()); ++c) {
                 const fb::Condition* x = s->conditions()->Get(u(c));
