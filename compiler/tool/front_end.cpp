@@ -112,18 +112,15 @@ void prepare_heap(const std::vector<std::string>& files) {
 
 std::optional<model::Document> lint_file(const std::string& path, const FrontEnd& front, FileResult& r) {
     try {
-        if (!front.stream_keys || front.check.hoops) {
-            auto doc = model::load_file(path, front.load, r.sink, &r.io_error);
-            if (doc) (void)check::check(*doc, front.check, r.sink);
-            return doc;
-        }
+        model::LoadOptions load = front.load;
+        check::CheckOptions options = front.check;
         // The model of a large file is mostly its keys: judged and freed one
         // interpolator at a time, lint holds little more than the file.
         check::StreamedKeys streamed;
-        model::LoadOptions load = front.load;
-        load.key_consumer = &streamed;
-        check::CheckOptions options = front.check;
-        options.streamed = &streamed;
+        if (front.stream_keys && !front.check.hoops) {
+            load.key_consumer = &streamed;
+            options.streamed = &streamed;
+        }
         auto doc = model::load_file(path, load, r.sink, &r.io_error);
         if (doc) (void)check::check(*doc, options, r.sink);
         return doc;
