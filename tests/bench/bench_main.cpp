@@ -58,7 +58,13 @@ int main(int argc, char** argv) {
         hsfanim::bench::register_open_benchmarks(inputs);
         hsfanim::bench::register_play_benchmarks(inputs);
         if (benchmark::RunSpecifiedBenchmarks() == 0) {
-            std::fprintf(stderr, "hsfanim_bench: no benchmark ran (give inputs)\n%s", kUsage);
+            const bool given = !inputs.xml.empty() || !inputs.hsfa.empty() || !inputs.rig.empty() ||
+                               !inputs.rig_limit.empty() || !inputs.rig_ends.empty();
+            if (given) {
+                std::fprintf(stderr, "hsfanim_bench: no benchmark of the inputs given matches --benchmark_filter\n");
+            } else {
+                std::fprintf(stderr, "hsfanim_bench: no benchmark ran (give inputs)\n%s", kUsage);
+            }
             return 2;
         }
     } catch (const std::exception& e) {
