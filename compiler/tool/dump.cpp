@@ -17,7 +17,6 @@
 // likewise (tick_keys, and decoded_ticks). An .xml input is
 // compiled in memory first (lint's checks with default options).
 #include <array>
-#include <cctype>
 #include <charconv>
 #include <cstring>
 #include <iostream>
@@ -39,8 +38,8 @@
 #include "hsfanim/rt/program.h"
 #include "hsfanim/rt/ticks.h"
 #include "options.h"
-#include "read_bytes.h"
 #include "report.h"
+#include "read_bytes.h"
 
 namespace hsfanim::tool {
 namespace {
@@ -447,28 +446,15 @@ int run_dump(int argc, char** argv) {
     if (!cap) return usage_error("dump", "--max-file-size needs a number of bytes");
     const std::size_t max = *cap;
     const std::string file = o.positional().front();
-    std::string err;
-    auto bytes = read_bytes(file, max, err);
-    if (!bytes) {
-        std::cerr << "hsfanim dump: cannot read '" << diag::printable(file) << "': " << err << '\n';
-        return exit_io;
-    }
-    if (!has_identifier(*bytes)) {
-        std::size_t first = 0;
-        while (first < bytes->size() && std::isspace((*bytes)[first]) != 0) ++first;
-        const bool xml = file.ends_with(".xml") || (first < bytes->size() && (*bytes)[first] == '<');
-        if (!xml) {
-            std::string id;
-            for (std::size_t i = 4; i < 8 && i < bytes->size(); ++i) id += static_cast<char>((*bytes)[i]);
-            return refuse(file, bytes->size() < 8
-                                    ? "not an .hsfa file (" + std::to_string(bytes->size()) + " bytes)"
-                                    : "not an .hsfa file (its identifier is '" + diag::printable(id) +
-                                          "', not 'HSFA')");
-        }
-        int status = exit_ok;
-        auto compiled = compile_xml(file, std::move(*bytes), status);
-        if (!compiled) return status;
-        bytes = std::move(compiled);
+    int status = exit_input;
+    const auto bytes = program_bytes("dump", file, max, status);
+    if (!bytes) return status;
+    if (!has_identifier(*bytes)) {  // neither a .hsfa nor XML
+        std::string id;
+        for (std::size_t i = 4; i < 8 && i < bytes->size(); ++i) id += static_cast<char>((*bytes)[i]);
+        return refuse(file, bytes->size() < 8 ? "not an .hsfa file (" + std::to_string(bytes->size()) + " bytes)"
+                                              : "not an .hsfa file (its identifier is '" + diag::printable(id) +
+                                                    "', not 'HSFA')");
     }
     rt::Error error;
     const auto program = rt::Program::open(bytes->data(), bytes->size(), &error);

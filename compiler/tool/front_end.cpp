@@ -6,14 +6,18 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
+#include <cstring>
 #include <iostream>
 
 #include "commands.h"
 #include "hsfanim/check/resolve.h"
 #include "hsfanim/check/streamed_keys.h"
+#include "hsfanim/diag/render.h"
 #include "hsfanim/lower/lower.h"
 #include "parallel.h"
+#include "read_bytes.h"
 
 namespace hsfanim::tool {
 
@@ -155,6 +159,23 @@ std::optional<std::vector<std::uint8_t>> compile_xml(const std::string& file,
         if (status == exit_ok) status = exit_input;
     }
     return out;
+}
+
+std::optional<std::vector<std::uint8_t>> program_bytes(const char* command, const std::string& file,
+                                                       std::size_t max, int& status) {
+    std::string err;
+    auto bytes = read_bytes(file, max, err);
+    if (!bytes) {
+        std::cerr << "hsfanim " << command << ": cannot read '" << diag::printable(file) << "': " << err << '\n';
+        status = exit_io;
+        return std::nullopt;
+    }
+    const bool binary = bytes->size() >= 8 && std::memcmp(bytes->data() + 4, "HSFA", 4) == 0;
+    const auto text = std::find_if(bytes->begin(), bytes->end(), [](std::uint8_t c) { return std::isspace(c) == 0; });
+    if (!binary && (file.ends_with(".xml") || (text != bytes->end() && *text == '<'))) {
+        return compile_xml(file, std::move(*bytes), status);
+    }
+    return bytes;
 }
 
 Progress::Progress(std::size_t total, const char* verb, bool quiet)

@@ -64,6 +64,14 @@ void prepare_heap(const std::vector<std::string>& files);
 [[nodiscard]] std::optional<std::vector<std::uint8_t>> compile_xml(const std::string& file,
                                                                    std::vector<std::uint8_t>&& bytes, int& status);
 
+/// The program that `command` (dump, play, plot) is given as `file`: a .hsfa
+/// as it is (Program::open judges it), animation XML (named .xml, or whose
+/// first non-space byte is '<' and that has no .hsfa identifier) compiled in
+/// memory by compile_xml. Otherwise prints why to stderr and sets `status`
+/// (exit_io when the file cannot be read, at most `max` bytes).
+[[nodiscard]] std::optional<std::vector<std::uint8_t>> program_bytes(const char* command, const std::string& file,
+                                                                     std::size_t max, int& status);
+
 /// "[n/total] VERBing" on stderr, when stderr is a terminal and there are more
 /// than 20 files; thread-safe.
 class Progress {

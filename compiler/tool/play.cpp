@@ -12,10 +12,8 @@
 // so sensors and state are what a live viewer would show.
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -30,7 +28,6 @@
 #include "commands.h"
 #include "front_end.h"
 #include "input_events.h"
-#include "read_bytes.h"
 #include "hsfanim/check/check.h"
 #include "hsfanim/check/resolve.h"
 #include "hsfanim/diag/render.h"
@@ -42,6 +39,7 @@
 #include "hsfanim/rt/ticks.h"
 #include "options.h"
 #include "report.h"
+#include "read_bytes.h"
 
 namespace hsfanim::tool {
 namespace {
@@ -257,22 +255,9 @@ int run_play(int argc, char** argv) {
     if (step && *step <= 0) return usage_error("play", "--step must be above 0");
 
     const std::string file = o.positional().front();
-    std::string err;
-    auto bytes = read_bytes(file, max, err);
-    if (!bytes) {
-        std::cerr << "hsfanim play: cannot read '" << diag::printable(file) << "': " << err << '\n';
-        return exit_io;
-    }
-    if (!(bytes->size() >= 8 && std::memcmp(bytes->data() + 4, "HSFA", 4) == 0)) {
-        std::size_t first = 0;
-        while (first < bytes->size() && std::isspace((*bytes)[first]) != 0) ++first;
-        if (file.ends_with(".xml") || (first < bytes->size() && (*bytes)[first] == '<')) {
-            int status = exit_ok;
-            auto compiled = compile_xml(file, std::move(*bytes), status);
-            if (!compiled) return status;
-            bytes = std::move(compiled);
-        }
-    }
+    int status = exit_input;
+    const auto bytes = program_bytes("play", file, max, status);
+    if (!bytes) return status;
     rt::Error error;
     auto program = rt::Program::open(bytes->data(), bytes->size(), &error);
     if (!program) {

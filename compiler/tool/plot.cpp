@@ -14,9 +14,7 @@
 // bytes: nothing depends on the locale, the time or the input's directory
 // (the title names the file without it).
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <cstring>
 #include <iostream>
 #include <optional>
 #include <span>
@@ -37,8 +35,8 @@
 #include "plot/playback_trace.h"
 #include "plot/render_svg.h"
 #include "plot/svg_writer.h"
-#include "read_bytes.h"
 #include "report.h"
+#include "read_bytes.h"
 
 namespace hsfanim::tool {
 namespace {
@@ -85,23 +83,6 @@ std::string base_name(const std::string& path) {
     if (path == "-") return "<stdin>";
     const auto slash = path.find_last_of('/');
     return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-// The program's bytes: a .hsfa as it is, animation XML compiled in memory.
-std::optional<std::vector<std::uint8_t>> program_bytes(const std::string& file, std::size_t max, int& status) {
-    std::string err;
-    auto bytes = read_bytes(file, max, err);
-    if (!bytes) {
-        std::cerr << "hsfanim plot: cannot read '" << diag::printable(file) << "': " << err << '\n';
-        status = exit_io;
-        return std::nullopt;
-    }
-    const bool binary = bytes->size() >= 8 && std::memcmp(bytes->data() + 4, "HSFA", 4) == 0;
-    const auto text = std::find_if(bytes->begin(), bytes->end(), [](std::uint8_t c) { return std::isspace(c) == 0; });
-    if (!binary && (file.ends_with(".xml") || (text != bytes->end() && *text == '<'))) {
-        return compile_xml(file, std::move(*bytes), status);
-    }
-    return bytes;
 }
 
 // The animations chosen by --animation (each with its subtree), or all.
@@ -168,7 +149,7 @@ int run_plot(int argc, char** argv) {
     const mode_t mode = default_file_mode();
 
     int status = exit_input;
-    const auto bytes = program_bytes(file, *cap, status);
+    const auto bytes = program_bytes("plot", file, *cap, status);
     if (!bytes) return status;
     rt::Error error;
     const auto program = rt::Program::open(bytes->data(), bytes->size(), &error);

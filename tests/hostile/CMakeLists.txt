@@ -68,7 +68,8 @@ add_executable(hostile_oom oom_sweep.cpp failing_allocator.cpp
                ${PROJECT_SOURCE_DIR}/compiler/tool/report.cpp
                ${PROJECT_SOURCE_DIR}/compiler/tool/options.cpp
                ${PROJECT_SOURCE_DIR}/compiler/tool/inputs.cpp
-               ${PROJECT_SOURCE_DIR}/compiler/tool/atomic_file.cpp)
+               ${PROJECT_SOURCE_DIR}/compiler/tool/atomic_file.cpp
+               ${PROJECT_SOURCE_DIR}/compiler/tool/read_bytes.cpp)
 target_include_directories(hostile_oom PRIVATE ${PROJECT_SOURCE_DIR}/compiler/tool
                                                ${PROJECT_BINARY_DIR}/compiler/include)
 target_link_libraries(hostile_oom PRIVATE hsfanim::check hsfanim::lower PkgConfig::LIBXML2 fmt::fmt)
