@@ -9,5 +9,7 @@ function(hsfanim_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_link_libraries(${name} PRIVATE doctest::doctest)
   hsfanim_warnings(${name})
-  doctest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # A hang guard, not a measurement: the slowest case takes seconds under
+  # ASan; a cost that grows with the square of a test's program would not.
+  doctest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT 300)
 endfunction()

@@ -464,6 +464,29 @@ TEST_CASE("rt: thousands of animations that end at different ticks finish in one
     CHECK(p->target(n / 2).translation.x == Approx(n / 2 + 0.5));
 }
 
+// The same in a large program: thousands of chains of restarts spend the
+// call's bound in events, each found in O(log n). When every event passed
+// over every animation (the runtime of a77a6d4), one such call of this
+// program took 26.6 s (release; 24 ms at the clock of 6af7157): ctest's
+// TIMEOUT for the unit tests (tests/cmake) is the guard, not a time measured here.
+TEST_CASE("rt: thousands of animations restarted by their own ends stop each call at the bound") {
+    constexpr int n = 4000;
+    std::string body;
+    for (int i = 0; i < n; ++i) {
+        const std::string k = std::to_string(i);
+        body += "<Animation Name=\"a" + k + "\" Target=\"SPATH:MODEL/p" + k +
+                "\"><Timeline>0</Timeline><PosInterpolator>[1 0 0]</PosInterpolator></Animation>\n";
+        body += "<Sensor><Condition Target=\"ANIM:a" + k + "\" Event=\"ONANIMFINISHED\"/><Action Target=\"ANIM:a" + k +
+                "\" Type=\"RESTART\"/></Sensor>\n";
+    }
+    Played p(doc(body));
+    for (int call = 0; call < 3; ++call) {
+        p->advance_ticks(10);
+        CHECK(p->tick() == 0);  // every event is at tick 0: the clock cannot move
+    }
+    for (std::uint32_t i = 0; i < n; i += 999) CHECK(p->target(i).translation.x == 1);
+}
+
 TEST_CASE("rt: a level-only sensor fires on each rise of its conditions, whoever changed them") {
     // b waits 5 ticks and runs 10; "up" fires when it starts running, "down"
     // when it is not running (at tick 0, and once it finished); "armed" when
