@@ -70,6 +70,38 @@ function(hsfanim_fuzz_target name)
   set_property(GLOBAL APPEND PROPERTY HSFANIM_FUZZ_TARGETS ${name})
 endfunction()
 
+# hsfanim_fuzz_untraced(lib...): for each static library, a copy
+# <lib>_untraced of the same sources, include directories, definitions and
+# options, built without -fsanitize-coverage=trace-cmp and linking the copies
+# of the others it names (edge coverage stays: libFuzzer's `cov` and features
+# are the same). Comparison tracing feeds libFuzzer's table of compared
+# values, whose words it writes into inputs: for fuzz_roundtrip the bytes are
+# choices, not the document the libraries compare, so those words stand for
+# nothing there, while the tracing calls (every compare of the library code)
+# took a quarter of its time (tests/fuzz/README.md, "Speed"). Every other
+# target's bytes are what the libraries compare, and they keep it.
+function(hsfanim_fuzz_untraced)
+  foreach(lib IN LISTS ARGN)
+    get_target_property(dir ${lib} SOURCE_DIR)
+    get_target_property(sources ${lib} SOURCES)
+    list(TRANSFORM sources PREPEND ${dir}/ REGEX "^[^/$]")
+    add_library(${lib}_untraced STATIC EXCLUDE_FROM_ALL ${sources})
+    foreach(property INCLUDE_DIRECTORIES INTERFACE_INCLUDE_DIRECTORIES COMPILE_DEFINITIONS
+                     INTERFACE_COMPILE_DEFINITIONS COMPILE_OPTIONS LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+      get_target_property(value ${lib} ${property})
+      if(NOT value)
+        continue()
+      endif()
+      foreach(other IN LISTS ARGN)  # hsfanim::x or hsfanim_x -> hsfanim_x_untraced
+        string(REGEX REPLACE "^hsfanim_" "" short ${other})
+        string(REGEX REPLACE "(hsfanim::${short}|${other})(;|>|$)" "${other}_untraced\\2" value "${value}")
+      endforeach()
+      set_property(TARGET ${lib}_untraced PROPERTY ${property} "${value}")
+    endforeach()
+    target_compile_options(${lib}_untraced PRIVATE -fno-sanitize-coverage=trace-cmp)
+  endforeach()
+endfunction()
+
 set(xml_seeds ${PROJECT_SOURCE_DIR}/corpus/valid ${PROJECT_SOURCE_DIR}/corpus/invalid)
 
 hsfanim_fuzz_target(fuzz_lint LIBS hsfanim::check SEEDS ${xml_seeds})
@@ -79,7 +111,16 @@ hsfanim_fuzz_target(fuzz_compile LIBS hsfanim::lower hsfanim::rt SEEDS ${xml_see
 hsfanim_fuzz_target(fuzz_runtime LIBS hsfanim::rt SEEDS ${PROJECT_SOURCE_DIR}/corpus/binary SUFFIX .hsfa)
 hsfanim_fuzz_target(fuzz_migrate LIBS hsfanim::hoops hsfanim::model SEEDS ${PROJECT_SOURCE_DIR}/corpus/hoops SUFFIX .hoops)
 # Structure-aware: its inputs are choices, not XML; corpus/regress/fuzz_roundtrip/ holds its seeds.
-hsfanim_fuzz_target(fuzz_roundtrip LIBS hsfanim::lower hsfanim::rt)
+# With libFuzzer it is built, and links copies of the libraries built,
+# without comparison tracing (hsfanim_fuzz_untraced above): its generator's
+# choices are bytes modulo a count, which no compared value stands for.
+if(HSFANIM_FUZZ_WITH_LIBFUZZER)
+  hsfanim_fuzz_untraced(hsfanim_diag hsfanim_model hsfanim_check hsfanim_rt hsfanim_lower)
+  hsfanim_fuzz_target(fuzz_roundtrip LIBS hsfanim_lower_untraced hsfanim_rt_untraced)
+  target_compile_options(fuzz_roundtrip PRIVATE -fno-sanitize-coverage=trace-cmp)
+else()
+  hsfanim_fuzz_target(fuzz_roundtrip LIBS hsfanim::lower hsfanim::rt)
+endif()
 
 # The list of targets, for .ci/fuzz-smoke: one name per line.
 get_property(targets GLOBAL PROPERTY HSFANIM_FUZZ_TARGETS)
