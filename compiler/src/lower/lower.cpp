@@ -43,15 +43,17 @@ void keep_exact_if_smaller(Plan& plan, std::vector<std::uint8_t>& out, SectionSi
 // vtables (one more of each shape, each up to 60 bytes, written once per
 // file). Where it saves little the file is emitted without it too, and the
 // smaller kept; where it saves more than every vtable could cost, not.
+// A plan with nothing packed is emitted once: unpacked, it is the same plan.
 void keep_unpacked_if_smaller(Plan& plan, std::vector<std::uint8_t>& out, SectionSizes& sizes) {
     constexpr std::size_t most_vtables_cost = 1024;
-    if (packing_saving(plan) > most_vtables_cost) return;
-    Plan unpacked = plan;
-    unpack(unpacked);
+    if (!packed(plan) || packing_saving(plan) > most_vtables_cost) return;
+    Packing packing = unpack(plan);
     SectionSizes unpacked_sizes;
-    std::vector<std::uint8_t> plain = emit(unpacked, &unpacked_sizes);
-    if (plain.size() > out.size()) return;
-    plan = std::move(unpacked);
+    std::vector<std::uint8_t> plain = emit(plan, &unpacked_sizes);
+    if (plain.size() > out.size()) {
+        repack(plan, std::move(packing));
+        return;
+    }
     out = std::move(plain);
     sizes = unpacked_sizes;
 }

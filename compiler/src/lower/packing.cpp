@@ -22,6 +22,7 @@
 // is nothing to verify.)
 #include "packing.h"
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cstdint>
@@ -192,12 +193,49 @@ void pack_ticks(Plan& plan) {
     }
 }
 
-void unpack(Plan& plan) {
-    for (PlanInterpolator& ip : plan.interpolators) drop_decimal(ip);
+bool packed(const Plan& plan) {
+    return std::any_of(plan.interpolators.begin(), plan.interpolators.end(),
+                       [](const PlanInterpolator& ip) { return ip.decimal(); }) ||
+           std::any_of(plan.timelines.begin(), plan.timelines.end(),
+                       [](const PlanTimeline& t) { return t.packed(); });
+}
+
+// Moved, not copied: lower.cpp emits the plan unpacked and, where the
+// packed file is smaller, repacks it (a copy of the whole plan for that took
+// 7 % of lowering's time in fuzz_roundtrip).
+Packing unpack(Plan& plan) {
+    Packing out;
+    out.interpolators.reserve(plan.interpolators.size());
+    for (PlanInterpolator& ip : plan.interpolators) {
+        out.interpolators.push_back(
+            {ip.dec_digits, std::move(ip.dec_base), std::move(ip.dec_bits), std::move(ip.dec_keys)});
+        drop_decimal(ip);
+    }
+    out.timelines.reserve(plan.timelines.size());
     for (PlanTimeline& t : plan.timelines) {
+        out.timelines.push_back({t.tick_base, t.tick_bits, std::move(t.tick_keys)});
         t.tick_base = 0;
         t.tick_bits = 0;
         t.tick_keys.clear();
+    }
+    return out;
+}
+
+void repack(Plan& plan, Packing&& packing) {
+    for (std::size_t i = 0; i < plan.interpolators.size(); ++i) {
+        PlanInterpolator& ip = plan.interpolators[i];
+        Packing::Keys& k = packing.interpolators[i];
+        ip.dec_digits = k.digits;
+        ip.dec_base = std::move(k.base);
+        ip.dec_bits = std::move(k.bits);
+        ip.dec_keys = std::move(k.keys);
+    }
+    for (std::size_t i = 0; i < plan.timelines.size(); ++i) {
+        PlanTimeline& t = plan.timelines[i];
+        Packing::Ticks& p = packing.timelines[i];
+        t.tick_base = p.base;
+        t.tick_bits = p.bits;
+        t.tick_keys = std::move(p.keys);
     }
 }
 

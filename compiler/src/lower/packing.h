@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "plan.h"
 
@@ -21,9 +23,33 @@ void encode_decimal(Plan& plan);
 /// `ticks` stay, and emit writes one or the other) where that is smaller.
 void pack_ticks(Plan& plan);
 
-/// Undoes encode_decimal and pack_ticks: every track and timeline as floats
-/// and plain ticks again.
-void unpack(Plan& plan);
+/// The decimal keys and packed ticks of a plan's interpolators and timelines
+/// (plan order), as encode_decimal and pack_ticks left them.
+struct Packing {
+    struct Keys {
+        std::uint8_t digits = 0;
+        std::vector<std::int32_t> base;
+        std::vector<std::uint8_t> bits, keys;
+    };
+    struct Ticks {
+        std::uint32_t base = 0;
+        std::uint8_t bits = 0;
+        std::vector<std::uint8_t> keys;
+    };
+    std::vector<Keys> interpolators;
+    std::vector<Ticks> timelines;
+};
+
+/// Whether any interpolator of `plan` is written with decimal keys or any
+/// timeline with packed ticks: if not, the plan is its own unpacked form.
+[[nodiscard]] bool packed(const Plan& plan);
+
+/// Undoes encode_decimal and pack_ticks, moving what they gave `plan` out:
+/// every track and timeline as floats and plain ticks again.
+[[nodiscard]] Packing unpack(Plan& plan);
+
+/// Gives `plan` back what unpack() took from it.
+void repack(Plan& plan, Packing&& packing);
 
 /// What encode_decimal and pack_ticks saved in key and tick bytes, before
 /// the wider vtables that their fields need (at most a few hundred bytes).
