@@ -14,7 +14,6 @@
 // allocates nothing then).
 #pragma once
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>

@@ -147,7 +147,6 @@ double child_wait(const fb::Document& d, const fb::Animation& a) {
     return a.delay() > p->delay() ? static_cast<double>(a.delay() - p->delay()) : 0.0;
 }
 
-
 // The timeline interval of animation `a` that locate starts its search at.
 void set_hint(Anim& a, std::uint32_t k) {
     a.hint = k;
@@ -323,16 +322,16 @@ double next_event(const Player::State& s) {
     return std::min(next, next_sensor_event(s));
 }
 
+// Whether an animation event is due: take_due has work (its callers ask
+// first, since most sub-steps have one event and call it three times).
+bool clock_due(const Player::State& s) { return s.events_left > 0 && !s.clock.empty() && s.clock.top_time() <= s.now; }
+
 // Takes the animation events due by s.now off the clock: a delay that ran out
 // (its subtree's clocks may start), a first tick reached, and, into
 // s.finishing, the ends; an end of an animation before `cursor` waits for
 // the next sub-step (finish_due has gone past it, as a pass in animation
 // order would have). A due event happens at its tick: what it waited for is
 // over, whatever rounding left of it.
-// Whether an animation event is due: take_due has work (its callers ask
-// first, since most sub-steps have one event and call it three times).
-bool clock_due(const Player::State& s) { return s.events_left > 0 && !s.clock.empty() && s.clock.top_time() <= s.now; }
-
 void take_due(Player::State& s, std::uint32_t cursor) {
     while (clock_due(s)) {
         --s.events_left;
